@@ -1,0 +1,32 @@
+# EKF-DQN navigation stack. `make run` trains, `make test` checks everything.
+SHELL := /bin/bash
+# Debian's python3 (rospy, torch, cv2) must win over any other python3 on PATH.
+export PATH := /usr/bin:$(PATH)
+
+WS := catkin_ws
+CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
+	-DCMAKE_CXX_FLAGS="-Wall -Wextra"
+JOBS ?= 2
+
+.PHONY: deps build test run bench lint clean
+
+deps:
+	scripts/install_deps.sh
+
+build: deps
+	cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
+
+test: build
+	scripts/run_tests.sh
+
+run: build
+	scripts/run.sh
+
+bench: build
+	scripts/bench.sh
+
+lint:
+	scripts/lint.py
+
+clean:
+	rm -rf $(WS)/build $(WS)/devel

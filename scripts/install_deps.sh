@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Installs every Debian package the stack needs. Idempotent: when everything is
+# already installed it exits without touching apt or the network, so a warm
+# `make test` stays offline.
+set -euo pipefail
+
+packages=(
+  # ROS 1 core, build system, launch, test and bag tooling
+  ros-core-dev catkin python3-catkin-pkg python3-rospy python3-roslaunch
+  python3-rostopic python3-rosgraph-msgs python3-rosunit python3-rostest librostest-dev
+  rosbash librosbag-dev python3-rosbag ros-message-generation ros-message-runtime
+  python3-genpy python3-gencpp
+  # messages and tf2
+  libstd-msgs-dev python3-std-msgs libgeometry-msgs-dev python3-geometry-msgs
+  libsensor-msgs-dev python3-sensor-msgs libnav-msgs-dev python3-nav-msgs
+  libdiagnostic-msgs-dev python3-diagnostic-msgs libros-rosgraph-msgs-dev
+  libtf2-dev libtf2-ros-dev python3-tf2-ros libtf2-msgs-dev libtf2-geometry-msgs-dev
+  libtf2-bullet-dev libtf2-eigen-dev
+  # simulation, estimation, vision
+  libbullet-dev libeigen3-dev libyaml-cpp-dev
+  libmrpt-poses-dev libmrpt-topography-dev libmrpt-math-dev libmrpt-random-dev
+  libmrpt-ros1bridge-dev
+  libopencv-dev libopencv-dnn-dev libcv-bridge-dev python3-cv-bridge python3-opencv
+  # learning
+  python3-torch python3-torchvision python3-numpy python3-scipy python3-matplotlib
+  python3-yaml libopenblas0-pthread
+  # tests and lint
+  googletest libgtest-dev python3-pytest catkin-lint clang-format flake8
+  # build tools
+  build-essential cmake git
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null | grep -qx installed; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install_deps: installing ${#missing[@]} missing packages: ${missing[*]}"
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update
+$sudo apt-get install -y --no-install-recommends "${missing[@]}"

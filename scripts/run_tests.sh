@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Body of `make test`: lint, every gtest and rostest (catkin run_tests), every ROS-free
+# pytest, then one closing line summed over all of them. Exits non-zero on any failure.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+export PATH="/usr/bin:$PATH"
+
+results="$PWD/catkin_ws/build/test_results"
+rm -rf "$results"
+mkdir -p "$results"
+# catkin's setup scripts read unset variables.
+set +u
+# shellcheck disable=SC1091
+source catkin_ws/devel/setup.bash
+set -u
+
+status=0
+echo "== lint"
+scripts/lint.py --junit "$results/lint/lint.xml" || status=1
+
+echo "== gtest + rostest (catkin run_tests)"
+# Build test binaries on both cores, then run the tests one at a time: rostests start
+# their own masters and would compete for the CPU otherwise.
+(cd catkin_ws && catkin_make tests -j2 >"$results/build_tests.log" 2>&1) ||
+  { status=1; tail -50 "$results/build_tests.log"; }
+(cd catkin_ws && catkin_make run_tests -j1) || status=1
+
+echo "== pytest (ROS-free modules)"
+/usr/bin/python3 -m pytest -q --junitxml="$results/pytest/pytest.xml"
+code=$?
+# 5 = no test collected: not an error while no package has Python unit tests yet.
+[ $code -eq 0 ] || [ $code -eq 5 ] || status=1
+
+echo "== summary"
+scripts/test_summary.py "$results" || status=1
+exit $status

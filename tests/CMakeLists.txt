@@ -1,0 +1,23 @@
+cmake_minimum_required(VERSION 3.10)
+project(ekf_dqn_system_tests)
+
+find_package(catkin REQUIRED)
+catkin_package()
+
+# The test clients are ordinary nodes too (roslaunch finds them by package).
+catkin_install_python(
+  PROGRAMS
+  nodes/msg_echo.py
+  nodes/test_msgs_roundtrip.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # Every .test file here is a system test; adding one is enough to run it.
+  file(GLOB system_tests CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/*.test)
+  foreach(test_file ${system_tests})
+    add_rostest(${test_file})
+  endforeach()
+endif()

@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>ekf_dqn_system_tests</name>
+  <version>0.1.0</version>
+  <description>System and integration tests of the EKF-DQN stack: rostest launch files that bring up several nodes, and their Python clients.</description>
+  <maintainer email="team@ekf-dqn.invalid">EKF-DQN team</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>ekf_dqn_msgs</test_depend>
+  <test_depend>geometry_msgs</test_depend>
+  <test_depend>std_msgs</test_depend>
+</package>
