@@ -1,0 +1,181 @@
+"""DQN with the paper's defaults, plus the usual stabilisers as options.
+
+Paper (Table 1, Section 6): MLP input-200-200-actions, Adam 1e-3, batch 64, replay 6000,
+MSE on r + gamma max_a Q(s', a), no target network. Options: target network with a sync
+period, Double DQN, Huber loss, gradient-norm clipping, several updates per step, updates
+at the end of each episode instead (Algorithm 1's placement), learning starts.
+EKF-DQN(p) is this class fed with EKF-predicted states (see features.py).
+"""
+
+import numpy as np
+import torch
+from torch import nn
+
+from .base import Agent
+from .flat_parameters import flatten_parameters
+from .network import QNetwork
+from ..replay import ReplayBuffer
+
+
+class DQNAgent(Agent):
+
+    algorithm = 'dqn'
+
+    def __init__(self, state_dim, num_actions, epsilon_schedule, seed, gamma=0.95,
+                 hidden_layers=(200, 200), learning_rate=1e-3, batch_size=64,
+                 replay_capacity=6000, sample_with_replacement=False, learning_starts=64,
+                 update_schedule='per_step', updates_per_step=1, updates_per_episode=50,
+                 target_network=False, target_sync_every=500, double_dqn=False, loss='mse',
+                 huber_delta=1.0, grad_clip_norm=0.0):
+        super().__init__(num_actions, epsilon_schedule, seed)
+        # One thread: the networks are tiny, so thread start-up costs more than it saves,
+        # and it keeps the two shared cores free for the simulator.
+        torch.set_num_threads(1)
+        # numpy computes its float limits lazily and warns if that happens after the flush.
+        for dtype in (np.float16, np.float32, np.float64, np.longdouble):
+            np.finfo(dtype)
+        _flush_denormals()
+        self.state_dim = int(state_dim)
+        self.gamma = float(gamma)
+        self.batch_size = int(batch_size)
+        self.sample_with_replacement = bool(sample_with_replacement)
+        self.learning_starts = max(int(learning_starts), 1)
+        self.update_schedule = update_schedule
+        self.updates_per_step = int(updates_per_step)
+        self.updates_per_episode = int(updates_per_episode)
+        self.target_sync_every = int(target_sync_every)
+        self.double_dqn = bool(double_dqn)
+        self.grad_clip_norm = float(grad_clip_norm)
+        self.updates = 0
+
+        self.online = QNetwork(self.state_dim, self.num_actions, hidden_layers)
+        self.target = None
+        if target_network:
+            self.target = QNetwork(self.state_dim, self.num_actions, hidden_layers)
+            self.target.load_state_dict(self.online.state_dict())
+            self.target.requires_grad_(False)
+        self._flat_params = flatten_parameters(self.online)
+        self.optimizer = torch.optim.Adam([self._flat_params], lr=learning_rate)
+        self.loss_fn = (nn.SmoothL1Loss(beta=huber_delta) if loss == 'huber'
+                        else nn.MSELoss())
+        self.replay = ReplayBuffer(replay_capacity, self.state_dim)
+        self._allocate_batch()
+
+    @classmethod
+    def from_config(cls, config, state_dim, epsilon_schedule, seed):
+        dcfg = config['dqn']
+        return cls(state_dim, len(config['actions']), epsilon_schedule, seed,
+                   gamma=config['learning']['gamma'], hidden_layers=dcfg['hidden_layers'],
+                   learning_rate=dcfg['learning_rate'], batch_size=dcfg['batch_size'],
+                   replay_capacity=dcfg['replay_capacity'],
+                   sample_with_replacement=dcfg['sample_with_replacement'],
+                   learning_starts=dcfg['learning_starts'],
+                   update_schedule=dcfg['update_schedule'],
+                   updates_per_step=dcfg['updates_per_step'],
+                   updates_per_episode=dcfg['updates_per_episode'],
+                   target_network=dcfg['target_network'],
+                   target_sync_every=dcfg['target_sync_every'], double_dqn=dcfg['double_dqn'],
+                   loss=dcfg['loss'], huber_delta=dcfg['huber_delta'],
+                   grad_clip_norm=dcfg['grad_clip_norm'])
+
+    def _allocate_batch(self):
+        # numpy arrays and the tensors viewing them share memory, so filling a batch is a
+        # np.take into these buffers with no per-update tensor allocation.
+        b, d = self.batch_size, self.state_dim
+        self._np_states = np.zeros((b, d), dtype=np.float32)
+        self._np_actions = np.zeros(b, dtype=np.int64)
+        self._np_rewards = np.zeros(b, dtype=np.float32)
+        self._np_next = np.zeros((b, d), dtype=np.float32)
+        self._np_dones = np.zeros(b, dtype=np.float32)
+        self._t_states = torch.from_numpy(self._np_states)
+        self._t_actions = torch.from_numpy(self._np_actions).unsqueeze(1)
+        self._t_rewards = torch.from_numpy(self._np_rewards)
+        self._t_next = torch.from_numpy(self._np_next)
+        self._t_dones = torch.from_numpy(self._np_dones)
+        self._np_act_input = np.zeros((1, d), dtype=np.float32)
+        self._t_act_input = torch.from_numpy(self._np_act_input)
+
+    def q_values(self, state):
+        _flush_denormals()
+        self._np_act_input[0] = state
+        with torch.no_grad():
+            return self.online(self._t_act_input)[0].numpy().copy()
+
+    def observe(self, transition):
+        self.replay.add(transition.state, transition.action, transition.reward,
+                        transition.next_state, transition.done)
+        self.total_steps += 1
+        if self.update_schedule == 'per_step' and len(self.replay) >= self.learning_starts:
+            for _ in range(self.updates_per_step):
+                self._episode_losses.append(self.learn())
+
+    def end_episode(self):
+        if self.update_schedule == 'per_episode' and len(self.replay) >= self.learning_starts:
+            for _ in range(self.updates_per_episode):
+                self._episode_losses.append(self.learn())
+        return super().end_episode()
+
+    def learn(self):
+        """One gradient step on a sampled batch; returns the loss."""
+        _flush_denormals()
+        indices = self.replay.sample_indices(self.batch_size, self.rng,
+                                             replace=self.sample_with_replacement)
+        self.replay.gather(indices, self._np_states, self._np_actions, self._np_rewards,
+                           self._np_next, self._np_dones)
+        predicted = self.online(self._t_states).gather(1, self._t_actions).squeeze(1)
+        with torch.no_grad():
+            bootstrap_net = self.target if self.target is not None else self.online
+            next_q = bootstrap_net(self._t_next)
+            if self.double_dqn:
+                chosen = self.online(self._t_next).argmax(dim=1, keepdim=True)
+                next_value = next_q.gather(1, chosen).squeeze(1)
+            else:
+                next_value = next_q.max(dim=1).values
+            targets = self._t_rewards + self.gamma * (1.0 - self._t_dones) * next_value
+        loss = self.loss_fn(predicted, targets)
+        # The per-layer gradients are views of this buffer, so one fill zeroes them all.
+        self._flat_params.grad.zero_()
+        loss.backward()
+        if self.grad_clip_norm > 0.0:
+            nn.utils.clip_grad_norm_([self._flat_params], self.grad_clip_norm)
+        self.optimizer.step()
+        self.updates += 1
+        if self.target is not None and self.updates % self.target_sync_every == 0:
+            self.target.load_state_dict(self.online.state_dict())
+        return float(loss.item())
+
+    def state_dict(self):
+        state = super().state_dict()
+        state.update({
+            'updates': self.updates,
+            'online': self.online.state_dict(),
+            'target': self.target.state_dict() if self.target is not None else None,
+            'optimizer': self.optimizer.state_dict(),
+            'replay': self.replay.state_dict(),
+        })
+        return state
+
+    def load_state_dict(self, state):
+        super().load_state_dict(state)
+        self.updates = int(state['updates'])
+        self.online.load_state_dict(state['online'])
+        if (state['target'] is None) != (self.target is None):
+            raise ValueError('checkpoint and config disagree on dqn.target_network')
+        if self.target is not None:
+            self.target.load_state_dict(state['target'])
+        self.optimizer.load_state_dict(state['optimizer'])
+        self.replay.load_state_dict(state['replay'])
+
+
+def _flush_denormals():
+    # Adam's second-moment estimates decay into subnormal floats, which the CPU handles in
+    # microcode at ~100x the cost; flushing them to zero halves the optimizer step. The flag
+    # is per thread, so it is set on every call (~0.04 us) in case the caller changed threads;
+    # that also keeps a resumed run numerically identical to a straight one.
+    torch.set_flush_denormal(True)
+
+
+class EkfDQNAgent(DQNAgent):
+    """DQN over the EKF's p-step predictions; identical learning, tagged for checkpoints."""
+
+    algorithm = 'ekf_dqn'

@@ -1,0 +1,291 @@
+"""Learner configuration: defaults, YAML loading with `extends`, merge and validation.
+
+Every key a config file may set is in DEFAULTS; a file only lists what it changes.
+Types are taken from the defaults (an int is accepted where a float is expected), so a
+typo or a mistyped value fails at load time with the file and the dotted key, instead
+of hours into a run.
+"""
+
+import copy
+import os
+
+import yaml
+
+from .errors import ConfigError
+
+ALGORITHMS = ('dqn', 'ekf_dqn', 'qlearning')
+FEATURE_SOURCES = ('measured', 'ekf_prediction')
+LOSSES = ('mse', 'huber')
+UPDATE_SCHEDULES = ('per_step', 'per_episode')
+EPSILON_KINDS = ('exponential', 'linear')
+STATE_FEATURE_NAMES = ('x', 'y', 'v', 'omega')
+
+DEFAULTS = {
+    'algorithm': 'dqn',
+    'run': {
+        'name': 'dqn',
+        'seed': 0,
+        'episodes': 150,
+        'checkpoint_every': 10,
+        'eval_episodes': 10,
+        'plot': True,
+    },
+    # Wheel angular velocities (w_l, w_r) in rad/s, one pair per discrete action.
+    'actions': [[3.0, 3.0], [1.5, 1.0], [1.0, 1.5]],
+    'robot': {
+        'wheel_radius': 0.0975,
+        'wheel_separation': 0.331,
+    },
+    'features': {
+        'source': 'measured',
+        'prediction_horizon': 1,
+        # Same datum as config/sensors.yaml (gps/datum_*) and config/ekf.yaml.
+        'gps_datum': {'latitude': 40.4168, 'longitude': -3.7038, 'altitude': 650.0},
+        'normalise': True,
+        # Centre and half-width of config/worlds/track.yaml's room (x -1.5..7.5, y -2..6.5).
+        'position_center': [3.0, 2.25],
+        'position_scale': 4.5,
+        'speed_scale': 0.6,
+        'omega_scale': 3.6,
+        'heading': False,
+        'target_one_hot': False,
+        'num_targets': 3,
+        'sonar': False,
+        'sonar_count': 16,
+        'sonar_max_range': 5.0,
+    },
+    'reward': {
+        'collision_penalty': 1.0,
+        'target_bonus': 1.0,
+        'target_includes_progress': False,
+    },
+    'epsilon': {
+        'kind': 'exponential',
+        'start': 1.0,
+        'decay': 0.995,
+        'minimum': 0.01,
+        'linear_episodes': 100,
+    },
+    'learning': {
+        'gamma': 0.95,
+        'terminal_on_timeout': True,
+    },
+    'dqn': {
+        'hidden_layers': [200, 200],
+        'learning_rate': 0.001,
+        'batch_size': 64,
+        'replay_capacity': 6000,
+        'sample_with_replacement': False,
+        'learning_starts': 64,
+        'update_schedule': 'per_step',
+        'updates_per_step': 1,
+        'updates_per_episode': 50,
+        'target_network': False,
+        'target_sync_every': 500,
+        'double_dqn': False,
+        'loss': 'mse',
+        'huber_delta': 1.0,
+        'grad_clip_norm': 0.0,
+    },
+    'qlearning': {
+        'alpha': 0.1,
+        'state_features': ['x', 'y', 'v'],
+        'bins': [20, 20, 5],
+        'low': [-1.5, -2.0, 0.0],
+        'high': [7.5, 6.5, 0.6],
+    },
+}
+
+_CHOICES = {
+    'algorithm': ALGORITHMS,
+    'features.source': FEATURE_SOURCES,
+    'dqn.loss': LOSSES,
+    'dqn.update_schedule': UPDATE_SCHEDULES,
+    'epsilon.kind': EPSILON_KINDS,
+}
+
+# Keys whose value must be a strictly positive number.
+_POSITIVE = (
+    'run.episodes', 'run.checkpoint_every', 'features.prediction_horizon',
+    'features.position_scale', 'features.speed_scale', 'features.omega_scale',
+    'features.num_targets', 'features.sonar_count', 'features.sonar_max_range',
+    'robot.wheel_radius', 'robot.wheel_separation', 'dqn.learning_rate', 'dqn.batch_size',
+    'dqn.replay_capacity', 'dqn.updates_per_step', 'dqn.target_sync_every',
+    'dqn.huber_delta', 'epsilon.linear_episodes',
+)
+_NON_NEGATIVE = (
+    'run.seed', 'run.eval_episodes', 'dqn.learning_starts', 'dqn.updates_per_episode',
+    'dqn.grad_clip_norm', 'reward.collision_penalty', 'reward.target_bonus',
+)
+_UNIT_INTERVAL = ('learning.gamma', 'epsilon.start', 'epsilon.minimum', 'epsilon.decay',
+                  'qlearning.alpha')
+
+
+def default_config():
+    """A fresh, independent copy of DEFAULTS."""
+    return copy.deepcopy(DEFAULTS)
+
+
+def load_config(path, overrides=None):
+    """Load a learner YAML file (following `extends`), merge it over DEFAULTS, validate.
+
+    `overrides` is an optional nested dict applied last (e.g. a seed from the command line).
+    Returns the resolved config as plain dicts/lists; raises ConfigError naming the file.
+    """
+    merged = default_config()
+    for layer_path, layer in _load_chain(os.path.abspath(str(path)), []):
+        _merge_checked(merged, layer, DEFAULTS, layer_path, prefix='')
+    if overrides:
+        _merge_checked(merged, overrides, DEFAULTS, '<overrides>', prefix='')
+    validate(merged, str(path))
+    return merged
+
+
+def resolve(config_dict, source='<dict>'):
+    """Merge an in-memory (possibly partial) config over DEFAULTS and validate it."""
+    merged = default_config()
+    _merge_checked(merged, config_dict or {}, DEFAULTS, source, prefix='')
+    validate(merged, source)
+    return merged
+
+
+def dump_config(config, path):
+    """Write a resolved config as YAML (atomically: a crashed write never leaves half a file)."""
+    tmp = '%s.tmp' % path
+    with open(tmp, 'w') as stream:
+        yaml.safe_dump(config, stream, default_flow_style=None, sort_keys=False)
+    os.replace(tmp, path)
+
+
+def _load_chain(path, seen):
+    """The layers of `path`, base files first. `extends` is relative to the extending file."""
+    if path in seen:
+        raise ConfigError(path, 'circular "extends" chain: %s' % ' -> '.join(seen + [path]))
+    data = _read_yaml(path)
+    parent = data.pop('extends', None)
+    layers = []
+    if parent is not None:
+        if not isinstance(parent, str):
+            raise ConfigError(path, 'must be a file name', key='extends')
+        parent_path = os.path.join(os.path.dirname(path), parent)
+        layers = _load_chain(os.path.abspath(parent_path), seen + [path])
+    return layers + [(path, data)]
+
+
+def _read_yaml(path):
+    try:
+        with open(path) as stream:
+            data = yaml.safe_load(stream)
+    except FileNotFoundError:
+        raise ConfigError(path, 'config file not found') from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(path, 'malformed YAML: %s' % exc) from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ConfigError(path, 'top level must be a mapping, got %s' % type(data).__name__)
+    return data
+
+
+def _merge_checked(target, layer, schema, source, prefix):
+    if not isinstance(layer, dict):
+        raise ConfigError(source, 'must be a mapping', key=prefix.rstrip('.') or None)
+    for key, value in layer.items():
+        dotted = prefix + str(key)
+        if key not in schema:
+            raise ConfigError(source, 'unknown key (known here: %s)'
+                              % ', '.join(sorted(schema)), key=dotted)
+        expected = schema[key]
+        if isinstance(expected, dict):
+            _merge_checked(target[key], value, expected, source, dotted + '.')
+        else:
+            target[key] = _coerce(value, expected, source, dotted)
+
+
+def _coerce(value, expected, source, dotted):
+    """Check `value` against the type of the default; ints widen to floats."""
+    if isinstance(expected, bool):
+        if not isinstance(value, bool):
+            raise ConfigError(source, 'expected true/false, got %r' % (value,), key=dotted)
+        return value
+    if isinstance(expected, float):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(source, 'expected a number, got %r' % (value,), key=dotted)
+        return float(value)
+    if isinstance(expected, int):
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(source, 'expected an integer, got %r' % (value,), key=dotted)
+        return value
+    if isinstance(expected, str):
+        if not isinstance(value, str):
+            raise ConfigError(source, 'expected a string, got %r' % (value,), key=dotted)
+        return value
+    if isinstance(expected, list):
+        if not isinstance(value, list) or not value:
+            raise ConfigError(source, 'expected a non-empty list, got %r' % (value,), key=dotted)
+        element = expected[0]
+        return [_coerce(item, element, source, '%s[%d]' % (dotted, i))
+                for i, item in enumerate(value)]
+    raise ConfigError(source, 'unsupported default type', key=dotted)
+
+
+def get_path(config, dotted):
+    node = config
+    for part in dotted.split('.'):
+        node = node[part]
+    return node
+
+
+def validate(config, source):
+    """Cross-key checks the per-key type checks cannot express."""
+    for dotted, choices in _CHOICES.items():
+        value = get_path(config, dotted)
+        if value not in choices:
+            raise ConfigError(source, 'must be one of %s, got %r' % (choices, value), key=dotted)
+    for dotted in _POSITIVE:
+        if not get_path(config, dotted) > 0:
+            raise ConfigError(source, 'must be > 0', key=dotted)
+    for dotted in _NON_NEGATIVE:
+        if get_path(config, dotted) < 0:
+            raise ConfigError(source, 'must be >= 0', key=dotted)
+    for dotted in _UNIT_INTERVAL:
+        if not 0.0 <= get_path(config, dotted) <= 1.0:
+            raise ConfigError(source, 'must be in [0, 1]', key=dotted)
+    for i, pair in enumerate(config['actions']):
+        if len(pair) != 2:
+            raise ConfigError(source, 'each action is a pair [w_l, w_r] in rad/s',
+                              key='actions[%d]' % i)
+    if len(config['features']['position_center']) != 2:
+        raise ConfigError(source, 'must be [x, y]', key='features.position_center')
+    if any(width <= 0 for width in config['dqn']['hidden_layers']):
+        raise ConfigError(source, 'layer widths must be > 0', key='dqn.hidden_layers')
+    _validate_algorithm_source(config, source)
+    _validate_qlearning(config['qlearning'], source)
+
+
+def _validate_algorithm_source(config, source):
+    algorithm = config['algorithm']
+    feature_source = config['features']['source']
+    if algorithm == 'ekf_dqn' and feature_source != 'ekf_prediction':
+        raise ConfigError(source, 'algorithm ekf_dqn needs features.source: ekf_prediction',
+                          key='features.source')
+    if algorithm in ('dqn', 'qlearning') and feature_source != 'measured':
+        raise ConfigError(source, 'algorithm %s uses the measured state; use algorithm '
+                          'ekf_dqn for EKF predictions' % algorithm, key='features.source')
+
+
+def _validate_qlearning(qcfg, source):
+    n = len(qcfg['state_features'])
+    for key in ('bins', 'low', 'high'):
+        if len(qcfg[key]) != n:
+            raise ConfigError(source, 'needs one entry per qlearning.state_features (%d)' % n,
+                              key='qlearning.' + key)
+    for name in qcfg['state_features']:
+        if name not in STATE_FEATURE_NAMES:
+            raise ConfigError(source, 'unknown state feature %r (one of %s)'
+                              % (name, STATE_FEATURE_NAMES), key='qlearning.state_features')
+    for i in range(n):
+        if qcfg['bins'][i] < 1:
+            raise ConfigError(source, 'bins must be >= 1', key='qlearning.bins')
+        if not qcfg['high'][i] > qcfg['low'][i]:
+            raise ConfigError(source, 'high must exceed low', key='qlearning.high')

@@ -1,0 +1,55 @@
+"""The environment interface the trainer drives: reset(seed) -> obs; step(a) -> obs, r, done, info.
+
+The ROS node implements MissionEnv over the lockstep simulator (reset via sim/reset; advance
+by publishing nav/cmd_vel stamped t_k and collecting tick k+1 by its manifest); the tests
+implement it over a small numpy world. Reward and termination then come from the same code
+for both: Eq. 10 on MissionStatus.
+"""
+
+import abc
+
+from .observation import TERM_COLLISION, TERM_PERSON, TERM_SUCCESS, TERM_TIMEOUT
+from .reward import RewardFunction
+
+
+class Env(abc.ABC):
+
+    @abc.abstractmethod
+    def reset(self, seed):
+        """Start an episode whose randomness derives from `seed`; returns the tick-0 Observation."""
+
+    @abc.abstractmethod
+    def step(self, action):
+        """Apply action index `action` for one control tick; returns (obs, reward, done, info)."""
+
+
+class MissionEnv(Env):
+    """Env whose reward and `done` are derived from Observation.mission (MissionStatus)."""
+
+    def __init__(self, reward_fn=None):
+        self.reward_fn = reward_fn or RewardFunction()
+
+    @abc.abstractmethod
+    def reset_mission(self, seed):
+        """Reset the world; returns the tick-0 Observation."""
+
+    @abc.abstractmethod
+    def advance(self, action):
+        """Apply the action for one tick; returns the next tick's Observation."""
+
+    def reset(self, seed):
+        return self.reset_mission(seed)
+
+    def step(self, action):
+        obs = self.advance(action)
+        mission = obs.mission
+        info = {
+            'termination': mission.termination,
+            'termination_reason': mission.termination_reason,
+            'success': mission.termination == TERM_SUCCESS,
+            'collision': mission.termination == TERM_COLLISION,
+            'hit_person': mission.termination == TERM_PERSON,
+            'timeout': mission.termination == TERM_TIMEOUT,
+            'targets_reached': mission.targets_reached,
+        }
+        return obs, self.reward_fn(mission), bool(mission.done), info

@@ -1,0 +1,120 @@
+"""State vectors the agents learn on.
+
+DQN and Q-learning use the measured state s_k = [x, y, v_L, omega] (Eq. 11: GPS x, y in
+map ENU, odometry v, IMU omega). EKF-DQN(p) uses the EKF's prediction s_hat_{k+p|k} made at
+tick k instead, so the replay memory holds (s_hat_{k+p|k}, a_k, r, s_hat_{k+1+p|k+1}, done):
+for p = 1 exactly Algorithm 1's (s_{k+1}, a, s_{k+2}, done), with Eq. 12's target
+R + gamma max_a Q(s_{k+p}, a).
+"""
+
+import math
+
+import numpy as np
+
+from .errors import ObservationError
+
+MEASURED = 'measured'
+EKF_PREDICTION = 'ekf_prediction'
+
+
+class FeatureExtractor:
+    """Turns an Observation into a float32 vector; the layout is fixed at construction."""
+
+    def __init__(self, source=MEASURED, prediction_horizon=1, normalise=True,
+                 position_center=(0.0, 0.0), position_scale=5.0, speed_scale=0.6,
+                 omega_scale=3.6, heading=False, target_one_hot=False, num_targets=3,
+                 sonar=False, sonar_count=16, sonar_max_range=5.0):
+        if source not in (MEASURED, EKF_PREDICTION):
+            raise ValueError('unknown feature source %r' % (source,))
+        self.source = source
+        self.prediction_horizon = int(prediction_horizon)
+        self.normalise = bool(normalise)
+        # Without normalisation the vector is in physical units (map metres, m/s, rad/s);
+        # normalised inputs keep the MLP's first layer well conditioned whatever the room.
+        if self.normalise:
+            self._center = (float(position_center[0]), float(position_center[1]))
+            self._scales = (float(position_scale), float(speed_scale), float(omega_scale))
+        else:
+            self._center = (0.0, 0.0)
+            self._scales = (1.0, 1.0, 1.0)
+        self.heading = bool(heading)
+        self.target_one_hot = bool(target_one_hot)
+        self.num_targets = int(num_targets)
+        self.sonar = bool(sonar)
+        self.sonar_count = int(sonar_count)
+        self.sonar_max_range = float(sonar_max_range)
+        self.names = self._build_names()
+        self.dim = len(self.names)
+        self._buffer = np.zeros(self.dim, dtype=np.float32)
+
+    @classmethod
+    def from_config(cls, config):
+        fcfg = config['features']
+        if config['algorithm'] == 'qlearning':
+            # The Q-table discretises the physical [x, y, v_L] with ranges in metres and m/s.
+            return cls(source=MEASURED, normalise=False)
+        return cls(source=fcfg['source'], prediction_horizon=fcfg['prediction_horizon'],
+                   normalise=fcfg['normalise'], position_center=fcfg['position_center'],
+                   position_scale=fcfg['position_scale'], speed_scale=fcfg['speed_scale'],
+                   omega_scale=fcfg['omega_scale'], heading=fcfg['heading'],
+                   target_one_hot=fcfg['target_one_hot'], num_targets=fcfg['num_targets'],
+                   sonar=fcfg['sonar'], sonar_count=fcfg['sonar_count'],
+                   sonar_max_range=fcfg['sonar_max_range'])
+
+    def _build_names(self):
+        names = ['x', 'y', 'v', 'omega']
+        if self.heading:
+            names += ['sin_yaw', 'cos_yaw']
+        if self.target_one_hot:
+            # One slot past the last target: "all reached", so the vector is never all zero.
+            names += ['target_%d' % i for i in range(self.num_targets + 1)]
+        if self.sonar:
+            names += ['sonar_%d' % i for i in range(self.sonar_count)]
+        return tuple(names)
+
+    def base_state(self, obs):
+        """(x, y, yaw, v, omega) of the configured source, in physical units."""
+        if self.source == MEASURED:
+            return obs.gps_x, obs.gps_y, obs.yaw, obs.odom_v, obs.imu_omega
+        index = self.prediction_horizon - 1
+        if len(obs.predictions) <= index:
+            raise ObservationError(
+                'features.source ekf_prediction with prediction_horizon %d needs at least %d '
+                'EKF predictions at t=%.3f, got %d' % (self.prediction_horizon, index + 1,
+                                                       obs.stamp, len(obs.predictions)))
+        pred = obs.predictions[index]
+        if pred.horizon != self.prediction_horizon:
+            raise ObservationError('predictions[%d] has horizon %d, expected %d'
+                                   % (index, pred.horizon, self.prediction_horizon))
+        return pred.x, pred.y, pred.yaw, pred.v, pred.omega
+
+    def extract(self, obs):
+        """The feature vector of `obs` as a new float32 array (safe to keep)."""
+        x, y, yaw, v, omega = self.base_state(obs)
+        position_scale, speed_scale, omega_scale = self._scales
+        out = self._buffer
+        out[0] = (x - self._center[0]) / position_scale
+        out[1] = (y - self._center[1]) / position_scale
+        out[2] = v / speed_scale
+        out[3] = omega / omega_scale
+        i = 4
+        if self.heading:
+            out[i] = math.sin(yaw)
+            out[i + 1] = math.cos(yaw)
+            i += 2
+        if self.target_one_hot:
+            out[i:i + self.num_targets + 1] = 0.0
+            out[i + min(max(obs.mission.next_target, 0), self.num_targets)] = 1.0
+            i += self.num_targets + 1
+        if self.sonar:
+            if obs.sonar_ranges is None or len(obs.sonar_ranges) != self.sonar_count:
+                raise ObservationError('features.sonar needs %d sonar ranges at t=%.3f'
+                                       % (self.sonar_count, obs.stamp))
+            ranges = np.asarray(obs.sonar_ranges, dtype=np.float32)
+            out[i:i + self.sonar_count] = np.clip(ranges, 0.0, self.sonar_max_range) \
+                / self.sonar_max_range
+        if not np.isfinite(out).all():
+            # One NaN in the replay memory poisons every later update, so refuse it here.
+            raise ObservationError('non-finite state %s = %s at t=%.3f'
+                                   % (list(self.names), out.tolist(), obs.stamp))
+        return out.copy()

@@ -1,0 +1,300 @@
+"""ROS-free training and greedy evaluation loop over an Env.
+
+One episode: reset(seed) -> features -> epsilon-greedy act -> step -> store (s, a, r, s',
+done) -> learn, until done. Episode rows go to episodes.csv as they finish; checkpoints are
+taken at episode boundaries only, so a resumed run replays the interrupted episode from its
+start with the same seed and reproduces an uninterrupted run exactly.
+"""
+
+import copy
+import logging
+import os
+import signal
+import threading
+import time
+
+from .actions import ActionSet
+from .agents import Transition, make_agent
+from .errors import CheckpointError, ConfigError, LearnerError
+from .features import FeatureExtractor
+from .metrics import EpisodeRecord, RunMetrics
+from .run_io import RunDirectory, load_checkpoint, records_from_checkpoint, save_checkpoint
+from .seeding import episode_seed, seed_everything
+
+LOG = logging.getLogger(__name__)
+
+TRAIN_SEED_STREAM = 0
+EVAL_SEED_STREAM = 1
+
+# Keys a resumed run may change: they decide how long and how it reports, not what it learns.
+_RESUMABLE_KEYS = ('episodes', 'checkpoint_every', 'eval_episodes', 'plot')
+
+
+class _StopRequested(Exception):
+    pass
+
+
+class TrainResult:
+
+    def __init__(self, status, metrics, checkpoint):
+        self.status = status            # 'completed' or 'interrupted'
+        self.metrics = metrics
+        self.checkpoint = checkpoint    # path of the last checkpoint written
+
+    @property
+    def completed(self):
+        return self.status == 'completed'
+
+
+class Trainer:
+    """Owns the agent, the features and the run folder for one run.
+
+    `on_episode(record, metrics)` is called after every finished episode (the ROS node
+    publishes EpisodeSummary there). `handle_signals` installs a SIGTERM handler that stops
+    at the next tick, when called from the main thread.
+    """
+
+    def __init__(self, config, env, runs_root='runs', run_name=None, on_episode=None,
+                 handle_signals=True):
+        self.config = config
+        self.env = env
+        self.run = RunDirectory(runs_root, run_name or config['run']['name'])
+        self.features = FeatureExtractor.from_config(config)
+        self.actions = ActionSet.from_config(config)
+        self.on_episode = on_episode
+        self.handle_signals = handle_signals
+        self.agent = None
+        self.metrics = RunMetrics()
+        self._stop_requested = False
+
+    def request_stop(self):
+        """Ask the loop to stop at the next tick (thread- and signal-handler-safe)."""
+        self._stop_requested = True
+
+    # ----------------------------------------------------------------- training
+
+    def train(self, resume=False, overwrite=False):
+        """Train run.episodes episodes (continuing the latest checkpoint when resume)."""
+        self._stop_requested = False
+        if resume:
+            start = self._resume()
+        else:
+            start = self._start_fresh(overwrite)
+        total = self.config['run']['episodes']
+        every = self.config['run']['checkpoint_every']
+        snapshot = self._snapshot()
+        last_checkpoint = None
+        interrupted = False
+        previous_handler = self._install_sigterm_handler()
+        try:
+            for episode in range(start, total):
+                record = self._run_episode(episode, learn=True)
+                self._finish_episode(record)
+                snapshot = self._snapshot()
+                if len(self.metrics) % every == 0 and len(self.metrics) < total:
+                    last_checkpoint = self._write_checkpoint(snapshot)
+        except (KeyboardInterrupt, _StopRequested):
+            interrupted = True
+        finally:
+            self._restore_sigterm_handler(previous_handler)
+        if interrupted:
+            self.agent.abort_episode()
+            # An interrupt between an episode's CSV row and its snapshot leaves one record
+            # more than the checkpoint; resume replays that episode, so report the checkpoint.
+            self.metrics = RunMetrics(self.metrics.records[:snapshot['episodes_done']])
+            last_checkpoint = self._write_checkpoint(snapshot)
+            LOG.warning('interrupted after %d episodes; checkpoint %s (resume continues from '
+                        'episode %d)', len(self.metrics), last_checkpoint, len(self.metrics))
+            self._write_summary('interrupted')
+            return TrainResult('interrupted', self.metrics, last_checkpoint)
+        last_checkpoint = self._write_checkpoint(snapshot)
+        save_checkpoint(self.run.final_checkpoint_path(), snapshot)
+        self._write_summary('completed')
+        self._plot()
+        return TrainResult('completed', self.metrics, last_checkpoint)
+
+    def _start_fresh(self, overwrite):
+        if self.run.latest_checkpoint() is not None and not overwrite:
+            raise LearnerError('%s already holds a run; resume it or pass overwrite=True'
+                               % self.run.path)
+        self.run.create()
+        self.run.write_config(self.config)
+        self._build_agent()
+        self.metrics = RunMetrics()
+        self.run.episodes.rewrite([])
+        LOG.info('run %s: %s, %d features %s, %d actions, seed %d', self.run.path,
+                 self.config['algorithm'], self.features.dim, list(self.features.names),
+                 len(self.actions), self.config['run']['seed'])
+        return 0
+
+    def _resume(self):
+        path = self.run.latest_checkpoint()
+        if path is None:
+            raise CheckpointError(self.run.checkpoint_dir, 'no checkpoint to resume from')
+        payload = load_checkpoint(path)
+        self._check_resumable_config(payload['config'], path)
+        self._build_agent()
+        try:
+            self.agent.load_state_dict(payload['agent'])
+        except (KeyError, ValueError, RuntimeError) as exc:
+            raise CheckpointError(path, 'does not fit this config: %s' % exc) from None
+        records = records_from_checkpoint(payload)
+        if len(records) != payload['episodes_done']:
+            raise CheckpointError(path, 'holds %d episode records for %d episodes'
+                                  % (len(records), payload['episodes_done']))
+        self.metrics = RunMetrics(records)
+        # The CSV may have rows past the checkpoint (episodes that will be replayed).
+        self.run.episodes.rewrite(records)
+        self.run.write_config(self.config)
+        LOG.info('resumed %s at episode %d from %s', self.run.path, len(records), path)
+        return len(records)
+
+    def _check_resumable_config(self, stored, path):
+        current = copy.deepcopy(self.config)
+        stored = copy.deepcopy(stored)
+        for key in _RESUMABLE_KEYS:
+            current['run'].pop(key, None)
+            stored['run'].pop(key, None)
+        for section in sorted(set(current) | set(stored)):
+            if current.get(section) != stored.get(section):
+                raise ConfigError(self.run.config_path, 'differs from the checkpoint %s, so the '
+                                  'run cannot be resumed with it' % path, key=section)
+
+    def _build_agent(self):
+        seed = self.config['run']['seed']
+        seed_everything(seed)
+        self.agent = make_agent(self.config, self.features, seed)
+
+    def _snapshot(self):
+        """Everything needed to continue exactly from this episode boundary, deep-copied."""
+        return copy.deepcopy({
+            'episodes_done': len(self.metrics),
+            'algorithm': self.config['algorithm'],
+            'config': self.config,
+            'feature_names': list(self.features.names),
+            'agent': self.agent.state_dict(),
+            'records': [record.to_dict() for record in self.metrics.records],
+        })
+
+    def _write_checkpoint(self, snapshot):
+        path = self.run.checkpoint_path(snapshot['episodes_done'])
+        save_checkpoint(path, snapshot)
+        return path
+
+    def _finish_episode(self, record):
+        self.metrics.add(record)
+        self.run.episodes.append(record)
+        successes = sum(r.success for r in self.metrics.records)
+        LOG.info('episode %d/%d return %.3f ma20 %.3f success %d/%d (%.1f%%) eps %.3f '
+                 'loss %.4g steps %d %.0f steps/s', record.episode + 1,
+                 self.config['run']['episodes'], record.episode_return, self.metrics.ma20(),
+                 successes, len(self.metrics), 100.0 * self.metrics.success_rate(),
+                 record.epsilon, record.mean_loss, record.steps, record.steps_per_s)
+        if self.on_episode is not None:
+            self.on_episode(record, self.metrics)
+
+    def _run_episode(self, episode, learn):
+        stream = TRAIN_SEED_STREAM if learn else EVAL_SEED_STREAM
+        obs = self.env.reset(episode_seed(self.config['run']['seed'], episode, stream))
+        wall_start = time.perf_counter()
+        sim_start = obs.stamp
+        state = self.features.extract(obs)
+        epsilon = self.agent.epsilon if learn else 0.0
+        terminal_on_timeout = self.config['learning']['terminal_on_timeout']
+        steps = 0
+        episode_return = 0.0
+        q_sum = 0.0
+        info = {}
+        done = False
+        while not done:
+            if self._stop_requested:
+                raise _StopRequested()
+            action, q_values = self.agent.act(state, greedy=not learn)
+            q_sum += float(q_values.max())
+            obs, reward, done, info = self.env.step(action)
+            next_state = self.features.extract(obs)
+            steps += 1
+            episode_return += reward
+            if learn:
+                # A timeout is not a property of the state, so it may bootstrap instead.
+                terminal = done and (terminal_on_timeout or not info.get('timeout', False))
+                self.agent.observe(Transition(state, action, reward, next_state, terminal))
+            state = next_state
+        mean_loss = self.agent.end_episode() if learn else float('nan')
+        return EpisodeRecord(
+            episode=episode, steps=steps, episode_return=float(episode_return),
+            success=bool(info.get('success', False)),
+            targets_reached=int(info.get('targets_reached', 0)),
+            collision=bool(info.get('collision', False)),
+            hit_person=bool(info.get('hit_person', False)),
+            timeout=bool(info.get('timeout', False)), epsilon=float(epsilon),
+            mean_loss=mean_loss, mean_q=q_sum / steps if steps else float('nan'),
+            sim_s=float(obs.stamp - sim_start), wall_s=time.perf_counter() - wall_start)
+
+    # --------------------------------------------------------------- evaluation
+
+    def evaluate(self, episodes=None, checkpoint=None):
+        """Greedy (epsilon = 0) episodes without learning; writes eval_episodes.csv/.json.
+
+        Uses the trained agent in memory, else `checkpoint`, else the run's final (or latest)
+        checkpoint. Evaluation seeds are disjoint from the training seeds.
+        """
+        episodes = self.config['run']['eval_episodes'] if episodes is None else episodes
+        if checkpoint is not None or self.agent is None:
+            self._load_for_evaluation(checkpoint)
+        self.run.create()
+        self.run.eval_episodes.rewrite([])
+        metrics = RunMetrics()
+        for episode in range(episodes):
+            record = self._run_episode(episode, learn=False)
+            metrics.add(record)
+            self.run.eval_episodes.append(record)
+            LOG.info('eval %d/%d return %.3f success %s targets %d steps %d', episode + 1,
+                     episodes, record.episode_return, record.success, record.targets_reached,
+                     record.steps)
+        summary = dict(metrics.summary(), algorithm=self.config['algorithm'], greedy=True)
+        self.run.write_json('eval_summary.json', summary)
+        return metrics
+
+    def _load_for_evaluation(self, checkpoint):
+        if checkpoint is None:
+            final = self.run.final_checkpoint_path()
+            checkpoint = final if os.path.isfile(final) else self.run.latest_checkpoint()
+            if checkpoint is None:
+                raise CheckpointError(self.run.checkpoint_dir, 'no checkpoint to evaluate')
+        payload = load_checkpoint(checkpoint)
+        self._build_agent()
+        try:
+            self.agent.load_state_dict(payload['agent'])
+        except (KeyError, ValueError, RuntimeError) as exc:
+            raise CheckpointError(checkpoint, 'does not fit this config: %s' % exc) from None
+
+    # ------------------------------------------------------------------ outputs
+
+    def _write_summary(self, status):
+        summary = self.metrics.summary()
+        summary.update({
+            'status': status, 'run_name': self.config['run']['name'],
+            'algorithm': self.config['algorithm'], 'seed': self.config['run']['seed'],
+            'episodes_planned': self.config['run']['episodes'],
+            'feature_source': self.features.source,
+            'prediction_horizon': self.features.prediction_horizon,
+            'features': list(self.features.names),
+        })
+        self.run.write_json('summary.json', summary)
+
+    def _plot(self):
+        if not self.config['run']['plot'] or not self.metrics.records:
+            return
+        from .plots import plot_scores  # matplotlib is slow to import; only load it here
+        title = '%s (seed %d)' % (self.config['run']['name'], self.config['run']['seed'])
+        plot_scores(self.metrics.returns(), self.run.file('scores.png'), title=title)
+
+    def _install_sigterm_handler(self):
+        if not self.handle_signals or threading.current_thread() is not threading.main_thread():
+            return None
+        return signal.signal(signal.SIGTERM, lambda signum, frame: self.request_stop())
+
+    def _restore_sigterm_handler(self, previous):
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)

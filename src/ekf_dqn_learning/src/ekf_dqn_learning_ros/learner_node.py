@@ -1,0 +1,101 @@
+"""learner_node: trains or evaluates one algorithm over the lockstep ROS stack.
+
+Thin: it reads parameters, builds the ROS-free Trainer around a LockstepEnv, publishes
+one EpisodeSummary per episode on learner/episode and turns Ctrl-C / SIGTERM / a lost
+simulator into a flushed CSV and a checkpoint on disk.
+"""
+
+import logging
+import math
+import os
+
+import rospy
+
+from ekf_dqn_learning.actions import ActionSet
+from ekf_dqn_learning.config import load_config
+from ekf_dqn_learning.errors import LearnerError
+from ekf_dqn_learning.reward import RewardFunction
+from ekf_dqn_learning.trainer import Trainer
+from ekf_dqn_msgs.msg import EpisodeSummary
+
+from .lockstep_env import LockstepEnv, SimulatorLost
+
+DEFAULT_DATUM = {'latitude': 0.0, 'longitude': 0.0, 'altitude': 0.0}
+
+
+class LearnerNode:
+
+    def __init__(self):
+        self.config_path = rospy.get_param('~config')
+        overrides = {'run': {}}
+        for key, unset in (('seed', -1), ('episodes', 0)):
+            value = rospy.get_param('~' + key, unset)
+            if value != unset:
+                overrides['run'][key] = value
+        self.config = load_config(self.config_path, overrides)
+        # The GPS datum belongs to the world, not the learner: the launch file sets it once.
+        datum = rospy.get_param('~datum', self.config['features']['gps_datum'])
+        self.config['features']['gps_datum'] = {**DEFAULT_DATUM, **datum}
+        self.mode = rospy.get_param('~mode', 'train')
+        if self.mode not in ('train', 'evaluate'):
+            raise LearnerError("~mode must be 'train' or 'evaluate', not %r" % self.mode)
+        self.resume = rospy.get_param('~resume', False)
+        self.overwrite = rospy.get_param('~overwrite', False)
+        self.checkpoint = rospy.get_param('~checkpoint', '') or None
+        self.env = LockstepEnv(
+            ActionSet.from_config(self.config), self.config['features']['gps_datum'],
+            RewardFunction.from_config(self.config),
+            need_prediction=self.config['features']['source'] == 'ekf_prediction',
+            randomize_start=rospy.get_param('~randomize_start', False),
+            step_timeout=rospy.get_param('~step_timeout', 5.0),
+            connect_timeout=rospy.get_param('~connect_timeout', 30.0))
+        self.episode_pub = rospy.Publisher('learner/episode', EpisodeSummary, queue_size=10,
+                                           latch=True)
+        runs_root = os.path.abspath(rospy.get_param('~runs_root', 'runs'))
+        run_name = rospy.get_param('~run_name', '') or None
+        self.trainer = Trainer(self.config, self.env, runs_root=runs_root, run_name=run_name,
+                               on_episode=self.publish_episode, handle_signals=True)
+
+    def publish_episode(self, record, metrics):
+        ma = metrics.ma20()
+        msg = EpisodeSummary(
+            run_name=os.path.basename(self.trainer.run.path), algorithm=self.config['algorithm'],
+            seed=self.config['run']['seed'], episode=record.episode, steps=record.steps,
+            episode_return=record.episode_return, return_ma20=ma[-1] if len(ma) else math.nan,
+            success=record.success, targets_reached=record.targets_reached,
+            collision=record.collision, hit_person=record.hit_person, timeout=record.timeout,
+            epsilon=record.epsilon, mean_loss=record.mean_loss, mean_q=record.mean_q,
+            sim_seconds=record.sim_s, wall_seconds=record.wall_s)
+        msg.header.stamp = rospy.Time.now()
+        self.episode_pub.publish(msg)
+
+    def run(self):
+        """Returns the process exit code: 0 done, 1 failed, 130 interrupted (resumable)."""
+        if self.mode == 'evaluate':
+            self.trainer.evaluate(checkpoint=self.checkpoint)
+            report(self.trainer, 'evaluation')
+            return 0
+        result = self.trainer.train(resume=self.resume, overwrite=self.overwrite)
+        report(self.trainer, result.status)
+        return 0 if result.completed else 130
+
+
+def report(trainer, status):
+    summary = trainer.metrics.summary()
+    rospy.loginfo('run %s %s: %s', trainer.run.path, status,
+                  ', '.join('%s=%s' % kv for kv in sorted(summary.items())))
+
+
+def main():
+    # Our own signal handling: Ctrl-C must reach the trainer as KeyboardInterrupt, so it
+    # writes its checkpoint before the process ends.
+    rospy.init_node('learner', disable_signals=True)
+    logging.basicConfig(level=logging.INFO, format='%(message)s')
+    try:
+        node = LearnerNode()
+        code = node.run()
+    except (LearnerError, SimulatorLost) as exc:
+        rospy.logfatal('learner stopped: %s', exc)
+        code = 1
+    rospy.signal_shutdown('learner finished')
+    return code

@@ -1,0 +1,199 @@
+"""The simulator and EKF over ROS topics, as the trainer's Env (lockstep protocol).
+
+reset: call sim/reset, then wait for the new episode's tick 0. step: publish nav/cmd_vel
+stamped t_k, then wait for tick k+1. A tick is taken only when it is complete (see
+ekf_dqn_learning.tick_sync), so what the learner sees never depends on message timing.
+If no complete tick arrives within `step_timeout` wall seconds, the environment raises
+SimulatorLost naming what it still waits for, instead of hanging.
+"""
+
+import threading
+import time
+
+import rospy
+from geometry_msgs.msg import PoseWithCovarianceStamped, TwistStamped
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import Imu, NavSatFix
+
+from ekf_dqn_learning.env import MissionEnv
+from ekf_dqn_learning.geodesy import EnuFrame
+from ekf_dqn_learning.tick_sync import STATUS_TOPIC, TickAssembler
+from ekf_dqn_msgs.msg import MissionStatus, StatePrediction
+from ekf_dqn_msgs.srv import ResetEpisode
+
+from . import conversions
+
+GPS, IMU, ODOM, START = 'gps/fix', 'imu/data', 'wheel_odom', 'initialpose'
+PREDICTION = 'ekf/prediction'
+
+
+class SimulatorLost(RuntimeError):
+    """The simulator (or the EKF) stopped answering the lockstep protocol."""
+
+
+class LockstepEnv(MissionEnv):
+
+    def __init__(self, actions, datum, reward_fn, need_prediction, randomize_start=False,
+                 step_timeout=5.0, connect_timeout=30.0, reset_attempts=3):
+        super().__init__(reward_fn)
+        self.actions = actions
+        self.enu = EnuFrame(datum['latitude'], datum['longitude'], datum['altitude'])
+        self.randomize_start = randomize_start
+        self.step_timeout = step_timeout
+        self.connect_timeout = connect_timeout
+        self.reset_attempts = reset_attempts
+        self.need_prediction = need_prediction
+        required = [PREDICTION] if need_prediction else []
+        self._assembler = TickAssembler([GPS, IMU, ODOM, START], required)
+        self._cond = threading.Condition()
+        self._stamp_ns = None
+        self._gps_xy = None
+        self._held = {}
+        self._start_yaw = 0.0
+        self._odom_yaw0 = 0.0
+        self._subs = [self._subscribe(GPS, NavSatFix), self._subscribe(IMU, Imu),
+                      self._subscribe(ODOM, Odometry),
+                      self._subscribe(START, PoseWithCovarianceStamped),
+                      rospy.Subscriber(STATUS_TOPIC, MissionStatus, self._on_status,
+                                       queue_size=100, tcp_nodelay=True)]
+        if need_prediction:
+            self._subs.append(self._subscribe(PREDICTION, StatePrediction))
+        self._cmd = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10,
+                                    tcp_nodelay=True)
+        self._reset = None
+
+    # ------------------------------------------------------------------ callbacks
+
+    def _subscribe(self, topic, msg_type):
+        def store(msg):
+            with self._cond:
+                self._assembler.add(topic, conversions.stamp_ns(msg.header.stamp), msg)
+                self._cond.notify_all()
+        return rospy.Subscriber(topic, msg_type, store, queue_size=100, tcp_nodelay=True)
+
+    def _on_status(self, msg):
+        with self._cond:
+            self._assembler.add_status(conversions.stamp_ns(msg.header.stamp), msg, msg.sensors)
+            self._cond.notify_all()
+
+    # ------------------------------------------------------------------ protocol
+
+    def connect(self):
+        """Waits until the simulator (and the EKF) are up and connected to us."""
+        deadline = time.monotonic() + self.connect_timeout
+        try:
+            rospy.wait_for_service('sim/reset', timeout=self.connect_timeout)
+        except rospy.ROSException:
+            raise SimulatorLost('sim/reset did not appear within %.0f s: is simulator_node '
+                                'running?' % self.connect_timeout) from None
+        self._reset = rospy.ServiceProxy('sim/reset', ResetEpisode, persistent=True)
+        waits = [(self._cmd, 'nav/cmd_vel has no subscriber (simulator or safety node)')]
+        waits += [(s, '%s has no publisher' % s.name) for s in self._subs
+                  if s.name.endswith(STATUS_TOPIC) or s.name.endswith(PREDICTION)]
+        for endpoint, problem in waits:
+            while endpoint.get_num_connections() == 0:
+                if time.monotonic() > deadline:
+                    raise SimulatorLost(problem)
+                if rospy.is_shutdown():
+                    raise SimulatorLost('ROS shut down while connecting')
+                time.sleep(0.05)
+
+    def reset_mission(self, seed):
+        if self._reset is None:
+            self.connect()
+        for attempt in range(1, self.reset_attempts + 1):
+            resp = self._call_reset(seed)
+            t0 = conversions.stamp_ns(resp.stamp)
+            try:
+                tick = self._wait_tick(after_ns=t0 - 1, what='tick 0 of episode %d'
+                                       % resp.episode)
+            except SimulatorLost:
+                # A consumer that connected late misses tick 0; a fresh reset with the same
+                # seed replays it exactly, so retrying keeps the run deterministic.
+                if attempt == self.reset_attempts:
+                    raise
+                rospy.logwarn('tick 0 incomplete after reset (attempt %d); resetting again',
+                              attempt)
+                continue
+            if tick.stamp_ns != t0 or tick.status.episode != resp.episode:
+                raise SimulatorLost('expected tick 0 of episode %d at %d ns, got episode %d '
+                                    'tick %d at %d ns' % (resp.episode, t0,
+                                                          tick.status.episode,
+                                                          tick.status.tick, tick.stamp_ns))
+            self._gps_xy = None
+            self._held = {}
+            return self._observe(tick)
+        raise AssertionError('unreachable')
+
+    def advance(self, action):
+        v, omega = self.actions.twist(action)
+        cmd = TwistStamped()
+        cmd.header.stamp = rospy.Time(self._stamp_ns // 10**9, self._stamp_ns % 10**9)
+        cmd.header.frame_id = 'base_link'
+        cmd.twist.linear.x = v
+        cmd.twist.angular.z = omega
+        self._cmd.publish(cmd)
+        return self._observe(self._wait_tick(self._stamp_ns, 'the tick after %d ns'
+                                             % self._stamp_ns))
+
+    # ------------------------------------------------------------------ internals
+
+    def _call_reset(self, seed):
+        try:
+            resp = self._reset(seed=seed, randomize_start=self.randomize_start)
+        except (rospy.ServiceException, rospy.ROSException) as exc:
+            raise SimulatorLost('sim/reset failed: %s' % exc) from None
+        if not resp.success:
+            raise SimulatorLost('sim/reset refused: %s' % resp.message)
+        return resp
+
+    def _wait_tick(self, after_ns, what):
+        deadline = time.monotonic() + self.step_timeout
+        with self._cond:
+            while True:
+                tick = self._assembler.take(after_ns)
+                if tick is not None:
+                    return tick
+                remaining = deadline - time.monotonic()
+                if remaining <= 0 or rospy.is_shutdown():
+                    raise SimulatorLost('no complete %s within %.1f s (waiting for %s): did '
+                                        'simulator_node or ekf_node die?'
+                                        % (what, self.step_timeout, self._waiting_for()))
+                self._cond.wait(min(remaining, 0.5))
+
+    def _waiting_for(self):
+        pending = self._assembler.pending_stamps()
+        if not pending:
+            return STATUS_TOPIC
+        return ', '.join(sorted(self._assembler.missing(pending[0])))
+
+    def _observe(self, tick):
+        """Tick k's Observation; a sensor absent from tick k (slower rate, dropout) holds
+        its last value, as a real driver's consumer would."""
+        self._stamp_ns = tick.stamp_ns
+        msgs = tick.messages
+        if START in msgs:
+            pose = msgs[START].pose.pose
+            self._start_yaw = conversions.yaw_of(pose.orientation)
+            self._odom_yaw0 = None
+            if self._gps_xy is None:
+                # Before the first fix of an episode the robot knows where it was placed.
+                self._gps_xy = (pose.position.x, pose.position.y)
+        if GPS in msgs and msgs[GPS].status.status >= 0:
+            fix = msgs[GPS]
+            self._gps_xy = self.enu.from_geodetic(fix.latitude, fix.longitude, fix.altitude)[:2]
+        self._held.update({t: m for t, m in msgs.items() if t in (ODOM, IMU)})
+        missing = [t for t in (ODOM, IMU) if t not in self._held]
+        if self._gps_xy is None or missing:
+            raise SimulatorLost('tick %d of episode %d lacks %s' % (
+                tick.status.tick, tick.status.episode,
+                ', '.join(missing + ([GPS + ' or ' + START] if self._gps_xy is None else []))))
+        odom = self._held[ODOM]
+        odom_yaw = conversions.yaw_of(odom.pose.pose.orientation)
+        if self._odom_yaw0 is None:
+            self._odom_yaw0 = odom_yaw
+        # Heading by dead reckoning from the start pose: the only heading a DQN state may
+        # use without the EKF.
+        yaw = self._start_yaw + odom_yaw - self._odom_yaw0
+        return conversions.observation(tick, self._gps_xy, odom, self._held[IMU], yaw,
+                                       prediction=msgs.get(PREDICTION))

@@ -1,0 +1,78 @@
+import math
+
+import numpy as np
+import pytest
+from scipy import stats as scipy_stats
+
+from ekf_dqn_learning.metrics import EpisodeRecord, RunMetrics, json_safe, moving_average
+from ekf_dqn_learning.plots import plot_comparison, plot_scores
+from ekf_dqn_learning.stats import format_mean_ci, mean_ci95, student_t_test, welch_t_test
+
+# Table 2 of the paper: success rates (%) of the five tests.
+DQN_SUCCESS = [8.66, 5.33, 11.33, 4.66, 12.00]
+EKF_DQN_P1_SUCCESS = [20.00, 32.66, 14.00, 22.66, 24.66]
+
+
+def record(i, ret, success):
+    return EpisodeRecord(episode=i, steps=100, episode_return=ret, success=success,
+                         targets_reached=3 if success else 1, collision=not success,
+                         hit_person=False, timeout=False, epsilon=1.0, mean_loss=0.1,
+                         mean_q=0.2, sim_s=10.0, wall_s=0.5)
+
+
+def test_moving_average_is_trailing_over_20():
+    values = np.arange(30, dtype=float)
+    ma = moving_average(values)
+    assert ma[0] == 0.0 and ma[1] == 0.5 and ma[19] == pytest.approx(9.5)
+    assert ma[29] == pytest.approx(np.mean(values[10:30]))
+    assert moving_average([]).size == 0
+
+
+def test_run_metrics_summary():
+    metrics = RunMetrics([record(i, float(i), i % 4 == 0) for i in range(25)])
+    assert metrics.success_rate() == pytest.approx(7 / 25)
+    assert metrics.ma20() == pytest.approx(np.mean(range(5, 25)))
+    summary = metrics.summary()
+    assert summary['episodes'] == 25 and summary['successes'] == 7
+    assert summary['collisions'] == 18 and summary['steps_per_s'] == pytest.approx(200.0)
+    assert metrics.records[0].steps_per_s == 200.0
+    assert json_safe({'a': [float('nan'), 1.0]}) == {'a': [None, 1.0]}
+    assert math.isnan(RunMetrics().success_rate())
+
+
+def test_student_and_welch_t_tests_on_table_2():
+    student = student_t_test(DQN_SUCCESS, EKF_DQN_P1_SUCCESS)
+    assert student.t == pytest.approx(-4.2371, abs=1e-4)
+    assert student.p == pytest.approx(0.002849, abs=1e-5) and student.dof == 8
+    welch = welch_t_test(DQN_SUCCESS, EKF_DQN_P1_SUCCESS)
+    reference = scipy_stats.ttest_ind(DQN_SUCCESS, EKF_DQN_P1_SUCCESS, equal_var=False)
+    assert welch.t == pytest.approx(reference.statistic)
+    assert welch.p == pytest.approx(reference.pvalue)
+    # Welch-Satterthwaite degrees of freedom, by hand.
+    va = np.var(DQN_SUCCESS, ddof=1) / 5
+    vb = np.var(EKF_DQN_P1_SUCCESS, ddof=1) / 5
+    assert welch.dof == pytest.approx((va + vb) ** 2 / (va ** 2 / 4 + vb ** 2 / 4))
+    one_sided = welch_t_test(DQN_SUCCESS, EKF_DQN_P1_SUCCESS, alternative='less')
+    assert one_sided.p == pytest.approx(welch.p / 2)
+    with pytest.raises(ValueError):
+        welch_t_test([1.0], [2.0, 3.0])
+
+
+def test_mean_ci95():
+    mean, half = mean_ci95([4.18, 3.89, 4.35, 3.88, 4.77])
+    assert mean == pytest.approx(4.214)
+    sem = np.std([4.18, 3.89, 4.35, 3.88, 4.77], ddof=1) / math.sqrt(5)
+    assert half == pytest.approx(2.776445 * sem, rel=1e-5)
+    assert format_mean_ci([1.0, 1.0, 1.0]) == '1.00 ± 0.00'
+    assert math.isnan(mean_ci95([2.0])[1])
+
+
+def test_plots_write_pngs(tmp_path):
+    returns = list(np.sin(np.arange(60) / 5.0) * 3 + np.arange(60) / 10.0)
+    scores = tmp_path / 'scores.png'
+    plot_scores(returns, str(scores), title='EKF-DQN')
+    comparison = tmp_path / 'comparison.png'
+    plot_comparison({'DQN': returns, 'EKF-DQN': [r + 1 for r in returns]}, str(comparison))
+    for path in (scores, comparison):
+        assert path.read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
+    assert sorted(p.name for p in tmp_path.iterdir()) == ['comparison.png', 'scores.png']
