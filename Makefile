@@ -7,6 +7,12 @@ WS := catkin_ws
 CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
 	-DCMAKE_CXX_FLAGS="-Wall -Wextra"
 JOBS ?= 2
+# make run ALGO=dqn SEED=3 EPISODES=50 RUN=name RECORD=1 (empty = the defaults of run.sh)
+ALGO ?=
+SEED ?=
+EPISODES ?=
+RUN ?=
+RECORD ?=
 
 .PHONY: deps build test run bench lint clean
 
@@ -20,7 +26,7 @@ test: build
 	scripts/run_tests.sh
 
 run: build
-	scripts/run.sh
+	ALGO=$(ALGO) SEED=$(SEED) EPISODES=$(EPISODES) RUN=$(RUN) RECORD=$(RECORD) scripts/run.sh
 
 bench: build
 	scripts/bench.sh

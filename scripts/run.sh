@@ -1,5 +1,9 @@
 #!/usr/bin/env bash
-# Body of `make run`: the main job, on the most complete stack that exists.
+# Body of `make run`: trains one algorithm through the whole ROS stack (simulator +
+# EKF + learner, lockstep, headless) and prints where the results are.
+#   make run                      EKF-DQN(p=1), 150 episodes, seed 0
+#   make run ALGO=dqn SEED=3 EPISODES=50 RUN=my_run RECORD=1
+# An interrupted run (Ctrl-C) of the same name is resumed; a finished one is kept.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="/usr/bin:$PATH"
@@ -8,5 +12,32 @@ set +u
 # shellcheck disable=SC1091
 source catkin_ws/devel/setup.bash
 set -u
-echo "make run: no runnable stack yet (only ekf_dqn_msgs is built); see README.md" >&2
-exit 1
+
+algo="${ALGO:-ekf_dqn_p1}"
+seed="${SEED:-0}"
+episodes="${EPISODES:-0}"
+run="${RUN:-${algo}_seed${seed}}"
+record="${RECORD:-0}"
+folder="runs/$run"
+
+[ -f "config/learner/$algo.yaml" ] ||
+  { echo "make run: no config/learner/$algo.yaml (ALGO is one of: $(cd config/learner && ls -- *.yaml | sed 's/\.yaml//' | tr '\n' ' '))" >&2; exit 2; }
+
+resume=false
+if [ -f "$folder/summary.json" ]; then
+  status=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["status"])' "$folder/summary.json")
+  if [ "$status" = completed ]; then
+    echo "make run: $folder holds a finished run; pass RUN=<other name> or remove it" >&2
+    exit 2
+  fi
+  echo "make run: resuming the interrupted run in $folder"
+  resume=true
+fi
+mkdir -p "$folder"
+
+code=0
+roslaunch launch/navigation.launch algo:="$algo" seed:="$seed" episodes:="$episodes" \
+  run_name:="$run" resume:="$resume" record:="$([ "$record" = 1 ] && echo true || echo false)" || code=$?
+
+/usr/bin/python3 scripts/run_report.py "$folder" || code=1
+exit $code

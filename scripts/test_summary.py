@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Sums every JUnit XML file under a results folder into `N passed, N failed[, N skipped]`.
 
-rostest writes two files per test node: rosunit-<name>.xml with the node's own cases
-and a rostest-<name>.xml wrapper with one case for the node as a whole. The wrapper's
-case is counted only when it failed without a failing case of its own node behind it
-(a crash, a time-out, a missing result), so nothing is counted twice.
+rostest writes two files per test node: rosunit-<test-name>.xml with the node's own cases
+and a rostest-*.xml wrapper with one case, `test<test-name>`, for the node as a whole.
+A wrapper case is counted only when it failed without a failing case of its own node
+behind it (a crash, a time-out, a missing result), so nothing is counted twice.
 Exits non-zero if anything failed or no test ran at all.
 """
 import glob
@@ -33,6 +33,13 @@ def cases(path):
     return found
 
 
+def node_failed_itself(wrapper_case, by_base):
+    """True if the rosunit file behind a rostest wrapper case holds a failure of its own."""
+    test_name = wrapper_case.rsplit('.', 1)[-1][len('test'):]
+    own = by_base.get('rosunit-%s.xml' % test_name)
+    return own is not None and any(v == 'failed' for _, v, _ in cases(own))
+
+
 def summarise(folder):
     counts = {'passed': 0, 'failed': 0, 'skipped': 0}
     failed_names = []
@@ -42,9 +49,8 @@ def summarise(folder):
         base = os.path.basename(path)
         results = cases(path)
         if base.startswith('rostest-'):
-            own = by_base.get('rosunit-' + base[len('rostest-'):])
-            own_failed = own is not None and any(v == 'failed' for _, v, _ in cases(own))
-            results = [r for r in results if r[1] == 'failed' and not own_failed]
+            results = [r for r in results
+                       if r[1] == 'failed' and not node_failed_itself(r[0], by_base)]
         for name, verdict, _ in results:
             counts[verdict] += 1
             if verdict == 'failed':

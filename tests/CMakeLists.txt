@@ -18,6 +18,9 @@ if(CATKIN_ENABLE_TESTING)
   file(GLOB system_tests CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/*.test)
   foreach(test_file ${system_tests})
-    add_rostest(${test_file})
+    # By real path: the .test files find ../launch and ../config with $(dirname), and
+    # catkin_ws/src/ekf_dqn_system_tests is only a link to this folder.
+    get_filename_component(real_test_file ${CMAKE_CURRENT_SOURCE_DIR}/${test_file} REALPATH)
+    add_rostest(${real_test_file})
   endforeach()
 endif()

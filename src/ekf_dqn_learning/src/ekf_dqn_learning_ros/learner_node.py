@@ -6,8 +6,8 @@ simulator into a flushed CSV and a checkpoint on disk.
 """
 
 import logging
-import math
 import os
+import sys
 
 import rospy
 
@@ -57,11 +57,10 @@ class LearnerNode:
                                on_episode=self.publish_episode, handle_signals=True)
 
     def publish_episode(self, record, metrics):
-        ma = metrics.ma20()
         msg = EpisodeSummary(
             run_name=os.path.basename(self.trainer.run.path), algorithm=self.config['algorithm'],
             seed=self.config['run']['seed'], episode=record.episode, steps=record.steps,
-            episode_return=record.episode_return, return_ma20=ma[-1] if len(ma) else math.nan,
+            episode_return=record.episode_return, return_ma20=metrics.ma20(),
             success=record.success, targets_reached=record.targets_reached,
             collision=record.collision, hit_person=record.hit_person, timeout=record.timeout,
             epsilon=record.epsilon, mean_loss=record.mean_loss, mean_q=record.mean_q,
@@ -90,7 +89,12 @@ def main():
     # Our own signal handling: Ctrl-C must reach the trainer as KeyboardInterrupt, so it
     # writes its checkpoint before the process ends.
     rospy.init_node('learner', disable_signals=True)
-    logging.basicConfig(level=logging.INFO, format='%(message)s')
+    # rospy sends Python logging to its log file only; the per-episode line is for people.
+    progress = logging.StreamHandler(sys.stdout)
+    progress.setFormatter(logging.Formatter('%(message)s'))
+    core_log = logging.getLogger('ekf_dqn_learning')
+    core_log.addHandler(progress)
+    core_log.setLevel(logging.INFO)
     try:
         node = LearnerNode()
         code = node.run()

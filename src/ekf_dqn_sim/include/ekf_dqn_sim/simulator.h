@@ -1,0 +1,93 @@
+// The ROS-free simulator: one call to step() is one control tick.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ekf_dqn_sim/camera.h"
+#include "ekf_dqn_sim/diff_drive.h"
+#include "ekf_dqn_sim/mission.h"
+#include "ekf_dqn_sim/physics_world.h"
+#include "ekf_dqn_sim/sensors.h"
+#include "ekf_dqn_sim/world_config.h"
+
+namespace ekf_dqn_sim {
+
+struct SimConfig {
+  double control_period = 0.1;  // s of sim time per tick
+  int substeps = 5;             // fixed Bullet steps per tick
+  uint32_t max_steps = 600;     // ticks before a timeout
+  RobotParams robot;
+  GpsConfig gps;
+  ImuConfig imu;
+  OdomConfig odom;
+  SonarConfig sonar;
+  CameraConfig camera;
+  // Uncertainty reported with the start pose (initialpose covariance).
+  double start_sigma_xy = 0.05, start_sigma_theta = 0.05;
+};
+
+struct TickOutput {
+  MissionState mission;
+  Pose2D truth;
+  BodyTwist truth_twist;  // from the pose change over the tick
+  WheelSpeeds applied;    // wheel speeds applied during the tick that ended now
+  std::optional<GpsFix> gps;
+  std::optional<ImuSample> imu;
+  std::optional<OdomSample> odom;
+  std::optional<SonarScan> sonar;
+  bool camera_due = false;
+};
+
+struct ResetResult {
+  bool ok = false;
+  std::string message;
+  Pose2D start;
+};
+
+class Simulator {
+ public:
+  Simulator(WorldConfig world, SimConfig config);
+
+  // Starts an episode at tick 0; every noise stream derives from `seed`. A
+  // rejected start (not finite, overlapping a box or person) changes nothing.
+  ResetResult reset(uint64_t seed, bool randomize_start = false,
+                    const std::optional<Pose2D>& start = std::nullopt);
+  // Applies the wheel speeds for one tick; ignored once the episode is done.
+  void step(const WheelSpeeds& wheels);
+
+  const TickOutput& output() const { return out_; }
+  // Renders the (noisy) frame of the current tick; false when not due.
+  bool renderCamera(RgbdFrame& frame) const;
+  void renderCameraExact(RgbdFrame& frame) const;
+
+  const WorldConfig& world() const { return world_; }
+  const SimConfig& config() const { return cfg_; }
+  uint64_t seed() const { return seed_; }
+  std::vector<Vec2> peopleAt(double t) const;
+
+  // NaN, Inf and |w| > max_wheel_speed are rejected with a reason.
+  static bool validCommand(const WheelSpeeds& w, const RobotParams& r, std::string* why);
+
+ private:
+  bool poseFree(const Pose2D& p, std::string* why) const;
+  void measure(const BodyTwist& previous);
+
+  WorldConfig world_;
+  SimConfig cfg_;
+  PhysicsWorld physics_;
+  Mission mission_;
+  RayCaster caster_;
+  GpsModel gps_;
+  ImuModel imu_;
+  OdomModel odom_;
+  SonarModel sonar_;
+  int gps_every_, imu_every_, odom_every_, sonar_every_, camera_every_;
+  uint64_t seed_ = 0;
+  TickOutput out_;
+};
+
+}  // namespace ekf_dqn_sim

@@ -1,0 +1,199 @@
+#include "ekf_dqn_sim/simulator.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "ekf_dqn_sim/geometry.h"
+#include "ekf_dqn_sim/people.h"
+
+namespace ekf_dqn_sim {
+
+Simulator::Simulator(WorldConfig world, SimConfig config)
+    : world_(std::move(world)),
+      cfg_(config),
+      physics_(world_, cfg_.robot),
+      mission_(world_.targets, cfg_.max_steps),
+      caster_(world_, cfg_.camera),
+      gps_(cfg_.gps),
+      imu_(cfg_.imu),
+      odom_(cfg_.odom, cfg_.robot),
+      sonar_(cfg_.sonar),
+      gps_every_(periodTicks(cfg_.gps.rate_hz, cfg_.control_period)),
+      imu_every_(periodTicks(cfg_.imu.rate_hz, cfg_.control_period)),
+      odom_every_(periodTicks(cfg_.odom.rate_hz, cfg_.control_period)),
+      sonar_every_(periodTicks(cfg_.sonar.rate_hz, cfg_.control_period)),
+      camera_every_(periodTicks(cfg_.camera.rate_hz, cfg_.control_period)) {
+  if (!(cfg_.control_period > 0.0)) throw std::invalid_argument("control_period must be > 0");
+  if (cfg_.substeps < 1) throw std::invalid_argument("substeps must be >= 1");
+  if (cfg_.max_steps < 1) throw std::invalid_argument("max_steps must be >= 1");
+  reset(0);
+}
+
+std::vector<Vec2> Simulator::peopleAt(double t) const {
+  std::vector<Vec2> out;
+  out.reserve(world_.people.size());
+  for (const auto& p : world_.people) out.push_back(personPosition(p, t));
+  return out;
+}
+
+bool Simulator::poseFree(const Pose2D& p, std::string* why) const {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) {
+    *why = "start pose is not finite";
+    return false;
+  }
+  const RobotFootprint fp{cfg_.robot.length, cfg_.robot.width};
+  for (const auto& b : world_.boxes) {
+    if (robotOverlapsBox(p, fp, b)) {
+      *why = "start pose overlaps '" + b.name + "'";
+      return false;
+    }
+  }
+  BoxSpec body;
+  body.center = {p.x, p.y};
+  body.size_x = fp.length;
+  body.size_y = fp.width;
+  body.yaw = p.theta;
+  const auto people = peopleAt(0.0);
+  for (size_t i = 0; i < people.size(); ++i) {
+    if (circleBoxDistance(people[i], body) < world_.people[i].radius) {
+      *why = "start pose overlaps person '" + world_.people[i].name + "'";
+      return false;
+    }
+  }
+  return true;
+}
+
+ResetResult Simulator::reset(uint64_t seed, bool randomize_start,
+                             const std::optional<Pose2D>& start) {
+  ResetResult r;
+  Pose2D pose = world_.start.pose;
+  if (start) {
+    pose = *start;
+    if (!poseFree(pose, &r.message)) return r;
+  } else if (randomize_start) {
+    Rng rng(streamSeed(seed, "start"));
+    std::uniform_real_distribution<double> uxy(-world_.start.random_xy, world_.start.random_xy);
+    std::uniform_real_distribution<double> uth(-world_.start.random_theta,
+                                               world_.start.random_theta);
+    bool found = false;
+    for (int attempt = 0; attempt < 100 && !found; ++attempt) {
+      const Pose2D p{pose.x + uxy(rng), pose.y + uxy(rng), wrapAngle(pose.theta + uth(rng))};
+      std::string why;
+      if (poseFree(p, &why)) pose = p, found = true;
+    }
+    if (!found) {
+      r.message = "no free randomised start pose in 100 draws";
+      return r;
+    }
+  }
+  seed_ = seed;
+  physics_.placeRobot(pose);
+  const auto people = peopleAt(0.0);
+  physics_.placePeople(people);
+  caster_.setPeople(people);
+  mission_.reset({pose.x, pose.y});
+  gps_.reset(seed);
+  imu_.reset(seed);
+  odom_.reset(seed);
+  sonar_.reset(seed);
+  out_ = TickOutput{};
+  out_.truth = pose;
+  measure(BodyTwist{});
+  r.ok = true;
+  r.start = pose;
+  std::ostringstream ss;
+  ss << "episode started at (" << pose.x << ", " << pose.y << ", " << pose.theta << ")";
+  r.message = ss.str();
+  return r;
+}
+
+bool Simulator::validCommand(const WheelSpeeds& w, const RobotParams& r, std::string* why) {
+  if (!std::isfinite(w.left) || !std::isfinite(w.right)) {
+    *why = "wheel speed is NaN or Inf";
+    return false;
+  }
+  // A small tolerance: twist->wheel round trips of limit commands are not exact.
+  const double lim = r.max_wheel_speed * (1.0 + 1e-9) + 1e-12;
+  if (std::abs(w.left) > lim || std::abs(w.right) > lim) {
+    std::ostringstream ss;
+    ss << "wheel speed (" << w.left << ", " << w.right << ") beyond +-" << r.max_wheel_speed
+       << " rad/s";
+    *why = ss.str();
+    return false;
+  }
+  return true;
+}
+
+void Simulator::step(const WheelSpeeds& wheels) {
+  if (out_.mission.done) return;
+  const Pose2D before = out_.truth;
+  const BodyTwist previous = out_.truth_twist;
+  const BodyTwist twist = wheelsToTwist(wheels, cfg_.robot);
+  const double dt = cfg_.control_period / cfg_.substeps;
+  const uint32_t tick = mission_.state().tick;
+  mission_.beginTick();
+  for (int i = 0; i < cfg_.substeps; ++i) {
+    const double t = (static_cast<double>(tick) * cfg_.substeps + i + 1) * dt;
+    physics_.placePeople(peopleAt(t));
+    physics_.step(twist, dt);
+    const Contact c = physics_.contact();
+    if (c.obstacle || c.person) {
+      mission_.collide(c.person && !c.obstacle, c.name);
+      break;
+    }
+    const Pose2D p = physics_.robotPose();
+    if (mission_.checkTarget({p.x, p.y})) break;
+  }
+  const Pose2D after = physics_.robotPose();
+  const double tick_end = (tick + 1) * cfg_.control_period;
+  const auto people = peopleAt(tick_end);
+  physics_.placePeople(people);
+  caster_.setPeople(people);
+  mission_.endTick({after.x, after.y});
+
+  out_.truth = after;
+  const double dth = wrapAngle(after.theta - before.theta);
+  const double mid = before.theta + dth / 2.0;
+  out_.truth_twist = {
+      ((after.x - before.x) * std::cos(mid) + (after.y - before.y) * std::sin(mid)) /
+          cfg_.control_period,
+      dth / cfg_.control_period};
+  out_.applied = wheels;
+  odom_.update(wheels, cfg_.control_period, false);
+  measure(previous);
+}
+
+void Simulator::measure(const BodyTwist& previous) {
+  const MissionState& m = mission_.state();
+  out_.mission = m;
+  const uint32_t k = m.tick;
+  out_.gps = cfg_.gps.enabled && k % gps_every_ == 0 ? gps_.measure(out_.truth) : std::nullopt;
+  out_.imu = cfg_.imu.enabled
+                 ? imu_.measure(out_.truth_twist, previous, k == 0 ? 0.0 : cfg_.control_period,
+                                k % imu_every_ == 0)
+                 : std::nullopt;
+  out_.odom = std::nullopt;
+  if (cfg_.odom.enabled && k % odom_every_ == 0) out_.odom = odom_.state();
+  out_.sonar = std::nullopt;
+  if (cfg_.sonar.enabled && k % sonar_every_ == 0) {
+    out_.sonar = sonar_.measure(out_.truth,
+                                [this](double a, double b, double c, double d, double e, double f) {
+                                  return physics_.rayDistance(a, b, c, d, e, f);
+                                });
+  }
+  out_.camera_due = cfg_.camera.enabled && k % camera_every_ == 0;
+}
+
+void Simulator::renderCameraExact(RgbdFrame& frame) const { caster_.render(out_.truth, frame); }
+
+bool Simulator::renderCamera(RgbdFrame& frame) const {
+  if (!out_.camera_due) return false;
+  caster_.render(out_.truth, frame);
+  // Seeded per tick so the frame does not depend on which earlier frames were
+  // rendered (the camera is off while nobody subscribes).
+  Rng rng(streamSeed(seed_, "camera", out_.mission.tick));
+  applyDepthNoise(frame, cfg_.camera, rng);
+  return true;
+}
+
+}  // namespace ekf_dqn_sim

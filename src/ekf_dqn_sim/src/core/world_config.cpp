@@ -1,0 +1,246 @@
+#include "ekf_dqn_sim/world_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "ekf_dqn_sim/geometry.h"
+
+namespace ekf_dqn_sim {
+namespace {
+
+// Carries the file name and the dotted field path so every error names both.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw WorldFileError(source_ + ": field '" + field + "': " + what);
+  }
+
+  void requireMap(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsMap()) fail(field, "expected a mapping");
+  }
+
+  void checkKeys(const YAML::Node& n, const std::string& field,
+                 const std::set<std::string>& allowed) const {
+    requireMap(n, field);
+    for (const auto& kv : n) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) fail(join(field, key), "unknown key");
+    }
+  }
+
+  YAML::Node require(const YAML::Node& n, const std::string& field, const std::string& key) const {
+    const YAML::Node child = n[key];
+    if (!child) fail(join(field, key), "missing");
+    return child;
+  }
+
+  double number(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar()) fail(field, "expected a number");
+    double v = 0.0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(field, "expected a number, got '" + n.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail(field, "must be finite");
+    return v;
+  }
+
+  double number(const YAML::Node& n, const std::string& field, const std::string& key) const {
+    return number(require(n, field, key), join(field, key));
+  }
+
+  double numberOr(const YAML::Node& n, const std::string& field, const std::string& key,
+                  double def) const {
+    return n[key] ? number(n[key], join(field, key)) : def;
+  }
+
+  double positive(const YAML::Node& n, const std::string& field, const std::string& key) const {
+    const double v = number(n, field, key);
+    if (v <= 0.0) fail(join(field, key), "must be > 0");
+    return v;
+  }
+
+  std::string string(const YAML::Node& n, const std::string& field, const std::string& key) const {
+    const YAML::Node c = require(n, field, key);
+    if (!c.IsScalar()) fail(join(field, key), "expected a string");
+    return c.Scalar();
+  }
+
+  Vec2 vec2(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsSequence() || n.size() != 2) fail(field, "expected [x, y]");
+    return {number(n[0], field + "[0]"), number(n[1], field + "[1]")};
+  }
+
+  Rgb color(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsSequence() || n.size() != 3) fail(field, "expected [r, g, b] in 0..255");
+    Rgb c{};
+    for (int i = 0; i < 3; ++i) {
+      const double v = number(n[i], field);
+      if (v < 0 || v > 255) fail(field, "colour components must be in 0..255");
+      c[i] = static_cast<uint8_t>(std::lround(v));
+    }
+    return c;
+  }
+
+  static std::string join(const std::string& a, const std::string& b) {
+    return a.empty() ? b : a + "." + b;
+  }
+  static std::string index(const std::string& a, size_t i) {
+    return a + "[" + std::to_string(i) + "]";
+  }
+
+ private:
+  std::string source_;
+};
+
+BoxSpec readBox(const Reader& r, const YAML::Node& n, const std::string& f, bool is_wall,
+                const Rgb& def_color) {
+  r.checkKeys(n, f, {"name", "center", "size", "yaw", "color"});
+  BoxSpec b;
+  b.is_wall = is_wall;
+  b.name = r.string(n, f, "name");
+  b.center = r.vec2(r.require(n, f, "center"), f + ".center");
+  const YAML::Node s = r.require(n, f, "size");
+  if (!s.IsSequence() || s.size() != 3) r.fail(f + ".size", "expected [sx, sy, sz]");
+  b.size_x = r.number(s[0], f + ".size[0]");
+  b.size_y = r.number(s[1], f + ".size[1]");
+  b.size_z = r.number(s[2], f + ".size[2]");
+  if (b.size_x <= 0 || b.size_y <= 0 || b.size_z <= 0) r.fail(f + ".size", "must be > 0");
+  b.yaw = r.numberOr(n, f, "yaw", 0.0);
+  b.color = n["color"] ? r.color(n["color"], f + ".color") : def_color;
+  return b;
+}
+
+PersonSpec readPerson(const Reader& r, const YAML::Node& n, const std::string& f) {
+  r.checkKeys(n, f, {"name", "radius", "height", "speed", "phase", "mode", "path", "color"});
+  PersonSpec p;
+  p.name = r.string(n, f, "name");
+  p.radius = n["radius"] ? r.positive(n, f, "radius") : p.radius;
+  p.height = n["height"] ? r.positive(n, f, "height") : p.height;
+  if (p.height < 2.0 * p.radius) r.fail(f + ".height", "must be >= 2 * radius");
+  p.speed = r.numberOr(n, f, "speed", 0.0);
+  if (p.speed < 0) r.fail(f + ".speed", "must be >= 0");
+  p.phase = r.numberOr(n, f, "phase", 0.0);
+  const std::string mode = n["mode"] ? r.string(n, f, "mode") : "static";
+  if (mode == "static") {
+    p.mode = PathMode::kStatic;
+  } else if (mode == "loop") {
+    p.mode = PathMode::kLoop;
+  } else if (mode == "reverse") {
+    p.mode = PathMode::kReverse;
+  } else {
+    r.fail(f + ".mode", "expected static, loop or reverse, got '" + mode + "'");
+  }
+  const YAML::Node path = r.require(n, f, "path");
+  if (!path.IsSequence() || path.size() == 0) r.fail(f + ".path", "expected a list of [x, y]");
+  for (size_t i = 0; i < path.size(); ++i)
+    p.path.push_back(r.vec2(path[i], Reader::index(f + ".path", i)));
+  if (p.mode != PathMode::kStatic && p.path.size() < 2)
+    r.fail(f + ".path", "a walking person needs at least two waypoints");
+  if (n["color"]) p.color = r.color(n["color"], f + ".color");
+  return p;
+}
+
+void validate(const Reader& r, const WorldConfig& w) {
+  std::set<std::string> names;
+  auto unique = [&](const std::string& name, const std::string& f) {
+    if (!names.insert(name).second) r.fail(f + ".name", "duplicate name '" + name + "'");
+  };
+  for (size_t i = 0; i < w.boxes.size(); ++i) unique(w.boxes[i].name, Reader::index("boxes", i));
+  for (size_t i = 0; i < w.targets.size(); ++i) {
+    const auto& t = w.targets[i];
+    const std::string f = Reader::index("targets", i);
+    unique(t.name, f);
+    for (const auto& b : w.boxes) {
+      if (circleBoxDistance(t.center, b) < t.radius)
+        r.fail(f + ".center", "target '" + t.name + "' overlaps '" + b.name + "'");
+    }
+  }
+  for (size_t i = 0; i < w.people.size(); ++i) unique(w.people[i].name, Reader::index("people", i));
+  const RobotFootprint fp;
+  for (const auto& b : w.boxes) {
+    if (robotOverlapsBox(w.start.pose, fp, b))
+      r.fail("start", "start pose overlaps '" + b.name + "'");
+  }
+}
+
+}  // namespace
+
+WorldConfig loadWorldString(const std::string& yaml_text, const std::string& source) {
+  const Reader r(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw WorldFileError(source + ": YAML syntax error: " + e.what());
+  }
+  r.checkKeys(root, "",
+              {"name", "floor_color", "walls", "obstacles", "targets", "people", "start"});
+  WorldConfig w;
+  w.source = source;
+  w.name = r.string(root, "", "name");
+  if (root["floor_color"]) w.floor_color = r.color(root["floor_color"], "floor_color");
+
+  const YAML::Node walls = r.require(root, "", "walls");
+  if (!walls.IsSequence() || walls.size() == 0) r.fail("walls", "expected a non-empty list");
+  for (size_t i = 0; i < walls.size(); ++i)
+    w.boxes.push_back(readBox(r, walls[i], Reader::index("walls", i), true, {150, 150, 160}));
+  if (root["obstacles"]) {
+    const YAML::Node obs = root["obstacles"];
+    if (!obs.IsSequence()) r.fail("obstacles", "expected a list");
+    for (size_t i = 0; i < obs.size(); ++i)
+      w.boxes.push_back(readBox(r, obs[i], Reader::index("obstacles", i), false, {140, 90, 50}));
+  }
+
+  const YAML::Node targets = r.require(root, "", "targets");
+  if (!targets.IsSequence() || targets.size() == 0) r.fail("targets", "expected a non-empty list");
+  if (targets.size() > 255) r.fail("targets", "at most 255 targets");
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const std::string f = Reader::index("targets", i);
+    const YAML::Node n = targets[i];
+    r.checkKeys(n, f, {"name", "center", "radius", "color"});
+    TargetSpec t;
+    t.name = r.string(n, f, "name");
+    t.center = r.vec2(r.require(n, f, "center"), f + ".center");
+    t.radius = n["radius"] ? r.positive(n, f, "radius") : t.radius;
+    t.color = r.color(r.require(n, f, "color"), f + ".color");
+    w.targets.push_back(t);
+  }
+
+  if (root["people"]) {
+    const YAML::Node people = root["people"];
+    if (!people.IsSequence()) r.fail("people", "expected a list");
+    for (size_t i = 0; i < people.size(); ++i)
+      w.people.push_back(readPerson(r, people[i], Reader::index("people", i)));
+  }
+
+  const YAML::Node start = r.require(root, "", "start");
+  r.checkKeys(start, "start", {"x", "y", "theta", "random_xy", "random_theta"});
+  w.start.pose = {r.number(start, "start", "x"), r.number(start, "start", "y"),
+                  r.number(start, "start", "theta")};
+  w.start.random_xy = r.numberOr(start, "start", "random_xy", 0.0);
+  w.start.random_theta = r.numberOr(start, "start", "random_theta", 0.0);
+  if (w.start.random_xy < 0) r.fail("start.random_xy", "must be >= 0");
+  if (w.start.random_theta < 0) r.fail("start.random_theta", "must be >= 0");
+
+  validate(r, w);
+  return w;
+}
+
+WorldConfig loadWorldFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw WorldFileError(path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return loadWorldString(ss.str(), path);
+}
+
+}  // namespace ekf_dqn_sim

@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "ekf_dqn_sim/world_config.h"
+#include "test_helpers.h"
+
+using namespace ekf_dqn_sim;
+
+namespace {
+const char* kValid = R"(
+name: mini
+walls:
+  - {name: w1, center: [0, -3], size: [10, 0.2, 1]}
+targets:
+  - {name: green, center: [2, 0], radius: 0.35, color: [0, 200, 0]}
+start: {x: 0, y: 0, theta: 0}
+)";
+
+// Expects loading `text` to fail with a message naming the file and `field`.
+void expectError(const std::string& text, const std::string& field) {
+  try {
+    loadWorldString(text, "bad.yaml");
+    FAIL() << "accepted a world with a bad " << field;
+  } catch (const WorldFileError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("bad.yaml"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(field), std::string::npos) << msg;
+  }
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const size_t p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  return s.replace(p, from.size(), to);
+}
+}  // namespace
+
+TEST(WorldFile, ShippedWorldsLoad) {
+  const WorldConfig t = loadWorldFile(test::worldsDir() + "/track.yaml");
+  EXPECT_EQ(t.targets.size(), 3u);
+  EXPECT_EQ(t.targets[0].name, "green");
+  EXPECT_EQ(t.targets[2].name, "black");
+  EXPECT_EQ(t.people.size(), 1u);
+  const WorldConfig p = loadWorldFile(test::worldsDir() + "/track_people.yaml");
+  EXPECT_GT(p.people.size(), 1u);
+  EXPECT_EQ(p.people[1].mode, PathMode::kReverse);
+}
+
+TEST(WorldFile, ValidMiniWorld) { EXPECT_NO_THROW(loadWorldString(kValid, "mini.yaml")); }
+
+TEST(WorldFile, MissingField) {
+  expectError(replace(kValid, "radius: 0.35, color: [0, 200, 0]", "radius: 0.35"),
+              "targets[0].color");
+  expectError(replace(kValid, "start: {x: 0, y: 0, theta: 0}", "start: {x: 0, y: 0}"),
+              "start.theta");
+}
+
+TEST(WorldFile, WrongType) {
+  expectError(replace(kValid, "center: [2, 0]", "center: [two, 0]"), "targets[0].center[0]");
+  expectError(replace(kValid, "size: [10, 0.2, 1]", "size: 10"), "walls[0].size");
+}
+
+TEST(WorldFile, UnknownKey) {
+  expectError(replace(kValid, "name: w1,", "name: w1, colour: [1, 2, 3],"), "walls[0].colour");
+  expectError(std::string(kValid) + "gravity: 9.8\n", "gravity");
+}
+
+TEST(WorldFile, TargetInsideWall) {
+  expectError(replace(kValid, "center: [2, 0]", "center: [2, -2.9]"), "targets[0].center");
+}
+
+TEST(WorldFile, StartInsideWall) {
+  expectError(replace(kValid, "{x: 0, y: 0, theta: 0}", "{x: 0, y: -2.95, theta: 0}"), "start");
+}
+
+TEST(WorldFile, BadValuesAndSyntax) {
+  expectError(replace(kValid, "size: [10, 0.2, 1]", "size: [10, -0.2, 1]"), "walls[0].size");
+  expectError(replace(kValid, "radius: 0.35", "radius: 0"), "targets[0].radius");
+  expectError(std::string(kValid) + "people:\n  - {name: p, mode: walk, path: [[1, 1]]}\n",
+              "people[0].mode");
+  expectError("walls: [", "YAML");
+}
+
+TEST(WorldFile, MissingFileNamesThePath) {
+  try {
+    loadWorldFile("/nonexistent/world.yaml");
+    FAIL();
+  } catch (const WorldFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/world.yaml"), std::string::npos);
+  }
+}
