@@ -31,6 +31,10 @@ def make_config(algorithm='dqn', episodes=6, seed=11, **run):
     return resolve(overrides)
 
 
+class EnvironmentLost(RuntimeError):
+    pass
+
+
 class InterruptingWorld(PointRobotWorld):
     """Raises the given interruption on its `at_step`-th step (counting every episode)."""
 
@@ -45,6 +49,8 @@ class InterruptingWorld(PointRobotWorld):
         if self.steps == self.at_step:
             if self.how == 'keyboard':
                 raise KeyboardInterrupt()
+            if self.how == 'crash':
+                raise EnvironmentLost('simulator gone')
             os.kill(os.getpid(), signal.SIGTERM)
         return super().advance(action)
 
@@ -101,6 +107,20 @@ def test_resume_from_an_older_checkpoint_truncates_the_csv(tmp_path):
             os.remove(os.path.join(crashed.run.checkpoint_dir, name))
     resumed, _ = train(tmp_path, 'crashed', make_config(), resume=True)
     assert deterministic_rows(resumed.run.episodes.path) == \
+        deterministic_rows(straight.run.episodes.path)
+
+
+def test_a_dying_environment_leaves_a_resumable_run(tmp_path):
+    straight, _ = train(tmp_path, 'straight', make_config())
+    with pytest.raises(EnvironmentLost):
+        train(tmp_path, 'crash', make_config(), env=InterruptingWorld(at_step=130, how='crash'))
+    crashed = Trainer(make_config(), PointRobotWorld(), runs_root=str(tmp_path),
+                      run_name='crash', handle_signals=False)
+    assert json.load(open(crashed.run.summary_path))['status'] == 'failed'
+    done = len(deterministic_rows(crashed.run.episodes.path))
+    assert crashed.run.latest_checkpoint().endswith('checkpoint_%06d.pt' % done)
+    crashed.train(resume=True)
+    assert deterministic_rows(crashed.run.episodes.path) == \
         deterministic_rows(straight.run.episodes.path)
 
 

@@ -39,7 +39,7 @@ DEFAULTS = {
     'features': {
         'source': 'measured',
         'prediction_horizon': 1,
-        # Same datum as config/sensors.yaml (gps/datum_*) and config/ekf.yaml.
+        # Same datum as config/datum.yaml; learner_node takes ~datum from that file.
         'gps_datum': {'latitude': 40.4168, 'longitude': -3.7038, 'altitude': 650.0},
         'normalise': True,
         # Centre and half-width of config/worlds/track.yaml's room (x -1.5..7.5, y -2..6.5).

@@ -95,23 +95,33 @@ class Trainer:
                     last_checkpoint = self._write_checkpoint(snapshot)
         except (KeyboardInterrupt, _StopRequested):
             interrupted = True
+        except Exception:
+            # The environment died (or anything else broke): keep what was learnt so far
+            # resumable before the error goes up.
+            self._stop_early(snapshot, 'failed')
+            raise
         finally:
             self._restore_sigterm_handler(previous_handler)
         if interrupted:
-            self.agent.abort_episode()
-            # An interrupt between an episode's CSV row and its snapshot leaves one record
-            # more than the checkpoint; resume replays that episode, so report the checkpoint.
-            self.metrics = RunMetrics(self.metrics.records[:snapshot['episodes_done']])
-            last_checkpoint = self._write_checkpoint(snapshot)
-            LOG.warning('interrupted after %d episodes; checkpoint %s (resume continues from '
-                        'episode %d)', len(self.metrics), last_checkpoint, len(self.metrics))
-            self._write_summary('interrupted')
+            last_checkpoint = self._stop_early(snapshot, 'interrupted')
             return TrainResult('interrupted', self.metrics, last_checkpoint)
         last_checkpoint = self._write_checkpoint(snapshot)
         save_checkpoint(self.run.final_checkpoint_path(), snapshot)
         self._write_summary('completed')
         self._plot()
         return TrainResult('completed', self.metrics, last_checkpoint)
+
+    def _stop_early(self, snapshot, status):
+        """Checkpoint of the last finished episode, for a run that stops before its end."""
+        self.agent.abort_episode()
+        # A stop between an episode's CSV row and its snapshot leaves one record more than
+        # the checkpoint; resume replays that episode, so report the checkpoint.
+        self.metrics = RunMetrics(self.metrics.records[:snapshot['episodes_done']])
+        checkpoint = self._write_checkpoint(snapshot)
+        LOG.warning('%s after %d episodes; checkpoint %s (resume continues from episode %d)',
+                    status, len(self.metrics), checkpoint, len(self.metrics))
+        self._write_summary(status)
+        return checkpoint
 
     def _start_fresh(self, overwrite):
         if self.run.latest_checkpoint() is not None and not overwrite:

@@ -1,0 +1,73 @@
+# ekf_node parameters (private namespace). Every key, its type, default and meaning:
+# src/ekf_dqn_estimation/README.md.
+
+mode: lockstep            # lockstep (sim, tests: one output per tick) | event (live / bag data)
+map_frame: map
+odom_frame: odom
+base_frame: base_link
+publish_tf: true          # map -> odom from the EKF pose and wheel_odom's odom -> base_link pose
+queue_size: 1000          # subscriber queues; large so bursts are buffered, never dropped
+diagnostics_period: 1.0   # wall seconds between diagnostics messages
+
+# The GPS datum (datum/latitude, datum/longitude, datum/altitude: the map origin) is
+# config/datum.yaml, shared with the simulator and the learner; launch files load both.
+
+prediction:
+  horizon: 2              # P: states 1..P ticks ahead in ekf/prediction
+  period: 0.1             # s between horizons (the control period)
+
+event:
+  publish_rate: 0.0       # Hz of sim/ROS time; 0 = publish after every measurement
+  reorder_window: 0.05    # s of message time held to apply topics in stamp order; 0 = none
+
+lockstep:
+  stall_warning: 5.0      # wall seconds without a complete tick before warning what is missing
+
+manifest:                 # names in MissionStatus.sensors for each input
+  initialpose: initialpose
+  gps: gps/fix
+  imu: imu/data
+  wheel_odom: wheel_odom
+
+# Motion model: the held command drives v, omega (first-order lag), the pose follows the arc.
+command:
+  enabled: true
+  time_constant: 0.0      # s; 0 = base reaches the command within one prediction
+  v_sigma: 0.05           # m/s, actual minus commanded speed
+  omega_sigma: 0.05       # rad/s
+process_noise:            # random-walk spectral densities, unit^2/s
+  x: 1.0e-4
+  y: 1.0e-4
+  yaw: 1.0e-4
+  v: 1.0e-2
+  omega: 1.0e-2
+min_variance: 1.0e-9      # floor of every variance (state and measurements)
+
+initial:                  # prior until initialpose / the first GPS fix
+  x: 0.0
+  y: 0.0
+  yaw: 0.0
+  sigma_xy: 10.0
+  sigma_yaw: 3.14159
+  sigma_v: 0.5
+  sigma_omega: 0.5
+
+initialpose:
+  enabled: true
+gps:
+  enabled: true
+  sigma: 0.0              # m; > 0 overrides the message covariance
+  sigma_if_unknown: 1.0   # m; used when position_covariance_type is UNKNOWN
+  gate: 13.82             # squared Mahalanobis distance (chi2 2 dof, 99.9 %)
+  reinit_after: 10        # fixes in a row failing the gate before the position is re-taken from GPS; 0 = never
+imu:
+  enabled: true
+  use_yaw: true           # fuse orientation yaw when orientation_covariance[0] != -1
+  yaw_rate_sigma: 0.0     # rad/s; > 0 overrides
+  yaw_sigma: 0.0          # rad; > 0 overrides
+  gate: 13.82
+wheel_odom:
+  enabled: true
+  v_sigma: 0.0            # m/s; > 0 overrides
+  omega_sigma: 0.0        # rad/s; > 0 overrides
+  gate: 13.82

@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.10)
+project(ekf_dqn_estimation)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(catkin REQUIRED COMPONENTS
+  diagnostic_msgs
+  ekf_dqn_msgs
+  geometry_msgs
+  nav_msgs
+  roscpp
+  sensor_msgs
+  tf2
+  tf2_ros
+)
+find_package(Eigen3 REQUIRED)
+find_package(mrpt-poses REQUIRED)
+find_package(mrpt-topography REQUIRED)
+find_package(mrpt-ros1bridge REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ekf_core
+  CATKIN_DEPENDS diagnostic_msgs ekf_dqn_msgs geometry_msgs nav_msgs roscpp sensor_msgs tf2 tf2_ros
+  DEPENDS EIGEN3
+)
+
+# ROS-free core: only Eigen and MRPT on its include path, so a ROS header cannot slip in.
+add_library(ekf_core
+  src/core/ekf_core.cpp
+  src/core/geo_datum.cpp
+  src/core/lockstep_assembler.cpp
+  src/core/motion_model.cpp
+)
+target_include_directories(ekf_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(ekf_core PUBLIC mrpt::poses mrpt::topography)
+
+add_executable(ekf_node
+  src/node/ekf_node.cpp
+  src/node/main.cpp
+  src/node/ros_conversions.cpp
+)
+target_include_directories(ekf_node PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(ekf_node ekf_core mrpt::ros1bridge ${catkin_LIBRARIES})
+add_dependencies(ekf_node ${catkin_EXPORTED_TARGETS})
+
+add_executable(ekf_bench bench/ekf_bench.cpp)
+target_link_libraries(ekf_bench ekf_core)
+
+install(TARGETS ekf_bench ekf_core ekf_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS bench/node_throughput.py test/ekf_node_event_client.py
+  test/ekf_node_lockstep_client.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_ekf_core
+    test/main.cpp
+    test/test_ekf_core.cpp
+    test/test_geo_datum.cpp
+    test/test_lockstep_assembler.cpp
+    test/test_motion_model.cpp
+    test/test_trajectories.cpp
+  )
+  target_link_libraries(test_ekf_core ekf_core)
+  add_rostest(test/ekf_node_event.test DEPENDENCIES ekf_node)
+  add_rostest(test/ekf_node_lockstep.test DEPENDENCIES ekf_node)
+endif()

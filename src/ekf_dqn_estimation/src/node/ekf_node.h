@@ -1,0 +1,112 @@
+// Thin ROS wrapper around EkfCore: parameters, topics, lockstep assembly, diagnostics.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ekf_dqn_msgs/MissionStatus.h>
+#include <ekf_dqn_msgs/ResetFilter.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/NavSatFix.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "ekf_dqn_estimation/ekf_core.h"
+#include "ekf_dqn_estimation/geo_datum.h"
+#include "ekf_dqn_estimation/lockstep_assembler.h"
+#include "ekf_dqn_estimation/reorder_buffer.h"
+#include "ros_conversions.h"
+
+namespace ekf_dqn_estimation {
+
+struct SensorCounters {
+  std::uint64_t received = 0;
+  std::uint64_t accepted = 0;
+  std::uint64_t outlier = 0;
+  std::uint64_t invalid = 0;  // non-finite, bad covariance, no fix, numerical
+  std::uint64_t stale = 0;
+  void count(Status s);
+};
+
+class EkfNode {
+ public:
+  EkfNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  enum class Mode { kLockstep, kEvent };
+  static constexpr int kCommandCounter = kInputCount;  // counters_ index of cmd_vel
+
+  void loadParameters();
+  void subscribe();
+
+  void onGps(const sensor_msgs::NavSatFixConstPtr& msg);
+  void onImu(const sensor_msgs::ImuConstPtr& msg);
+  void onOdom(const nav_msgs::OdometryConstPtr& msg);
+  void onCommand(const geometry_msgs::TwistStampedConstPtr& msg);
+  void onStatus(const ekf_dqn_msgs::MissionStatusConstPtr& msg);
+  void onInitialPose(const geometry_msgs::PoseWithCovarianceStampedConstPtr& msg);
+  bool onReset(ekf_dqn_msgs::ResetFilter::Request& req, ekf_dqn_msgs::ResetFilter::Response& res);
+  void onDiagnosticsTimer(const ros::WallTimerEvent& event);
+  void onPublishTimer(const ros::TimerEvent& event);
+
+  // Lockstep: the slot of a stamp, or nullptr (counted stale) when that tick is done.
+  TickInputs* lockstepSlot(Input input, const ros::Time& stamp);
+  void processReadyTicks();
+  void applyTick(const ReadyTick& tick);
+  // Event mode: measurements and commands go through the reorder buffer.
+  void enqueue(TimedEvent e);
+  void drainEvents(bool flush);
+  void applyEvent(const TimedEvent& e);
+  void onFlushTimer(const ros::WallTimerEvent& event);
+  void ensureStarted(Stamp t);
+
+  void record(int counter, Status s);
+  void publishEstimate();
+  void publishDiagnostics();
+
+  Mode mode_ = Mode::kLockstep;
+  EkfCore core_;
+  LockstepAssembler assembler_;
+  ReorderBuffer reorder_;
+  double reorder_window_ = 0.05;
+  ros::WallTime last_event_wall_;
+  GeoDatum datum_;
+  SensorOverrides overrides_;
+  std::array<bool, kInputCount> enabled_{};
+  std::map<std::string, Input> manifest_names_;
+  std::string map_frame_, odom_frame_, base_frame_;
+  bool publish_tf_ = true;
+  int horizon_ = 2;
+  double period_ = 0.1;
+  double publish_rate_ = 0.0;
+  double stall_warning_ = 5.0;
+  int queue_size_ = 100;
+
+  std::array<SensorCounters, kInputCount + 1> counters_{};
+  std::array<ros::WallTime, kInputCount + 1> last_warning_{};
+  std::uint64_t published_ = 0;
+  std::uint64_t manifests_ = 0;
+  std::uint64_t resets_ = 0;
+  bool started_ = false;
+  Stamp last_published_ = -1;
+  std::optional<mrpt::math::TPose3D> odom_pose_;
+  ros::WallTime last_progress_wall_;
+
+  ros::NodeHandle nh_, pnh_;
+  std::vector<ros::Subscriber> subs_;
+  ros::Publisher odom_pub_, prediction_pub_, diagnostics_pub_;
+  ros::ServiceServer reset_srv_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  ros::WallTimer diagnostics_timer_;
+  ros::Timer publish_timer_;
+  ros::WallTimer flush_timer_;
+};
+
+}  // namespace ekf_dqn_estimation

@@ -1,0 +1,59 @@
+// ROS messages <-> ekf_core types. The only place that knows both.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <ekf_dqn_msgs/StatePrediction.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <mrpt/math/TPose3D.h>
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include "ekf_dqn_estimation/ekf_core.h"
+#include "ekf_dqn_estimation/geo_datum.h"
+
+namespace ekf_dqn_estimation {
+
+// Per-sensor overrides from the config: a sigma > 0 replaces the message's covariance.
+struct SensorOverrides {
+  double gps_sigma = 0.0;
+  double gps_sigma_if_unknown = 1.0;  // when the fix says COVARIANCE_TYPE_UNKNOWN
+  double gyro_sigma = 0.0;
+  double yaw_sigma = 0.0;
+  bool use_imu_yaw = true;
+  double odom_v_sigma = 0.0;
+  double odom_omega_sigma = 0.0;
+};
+
+Stamp toStamp(const ros::Time& t);
+ros::Time toRosTime(Stamp t);
+
+// nullopt with a reason when the message carries no usable measurement (no fix).
+std::optional<GpsMeasurement> toMeasurement(const sensor_msgs::NavSatFix& msg,
+                                            const GeoDatum& datum, const SensorOverrides& o,
+                                            std::string* reason);
+ImuMeasurement toMeasurement(const sensor_msgs::Imu& msg, const SensorOverrides& o);
+OdomTwistMeasurement toMeasurement(const nav_msgs::Odometry& msg, const SensorOverrides& o);
+Command toCommand(const geometry_msgs::TwistStamped& msg);
+mrpt::math::TPose3D toPose(const geometry_msgs::Pose& msg);
+// The planar part (x, y, yaw) of a pose with covariance.
+mrpt::poses::CPosePDFGaussian toPosePdf(const geometry_msgs::PoseWithCovariance& msg);
+
+geometry_msgs::PoseWithCovariance toPoseMsg(const StateVector& x, const StateMatrix& P);
+geometry_msgs::TwistWithCovariance toTwistMsg(const StateVector& x, const StateMatrix& P);
+
+nav_msgs::Odometry toOdometry(const EkfCore& core, const std::string& frame,
+                              const std::string& child_frame);
+ekf_dqn_msgs::StatePrediction toPrediction(const EkfCore& core, int steps, double period,
+                                           const std::string& frame,
+                                           const std::string& child_frame);
+// map -> odom such that map -> odom -> base_link equals the EKF pose.
+geometry_msgs::TransformStamped mapToOdom(const EkfCore& core, const mrpt::math::TPose3D& odom_base,
+                                          const std::string& map_frame,
+                                          const std::string& odom_frame);
+
+}  // namespace ekf_dqn_estimation

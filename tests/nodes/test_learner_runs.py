@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""Training through sim + EKF + learner in lockstep: a valid run folder, determinism,
+and kill-and-resume giving the run an uninterrupted one gives."""
+import json
+import os
+import shutil
+import tempfile
+import unittest
+
+import rospy
+import rostest
+
+from learner_process import (finish, interrupt_after_rows, read_rows, start_learner,
+                             without_wall_clock)
+
+PKG = 'ekf_dqn_system_tests'
+HERE = os.path.dirname(os.path.realpath(__file__))
+CONFIG = rospy.get_param('/learner_config', '')
+RUN_TIMEOUT = 240.0
+EPISODES = 3
+
+
+class LearnerRuns(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        cls.root = tempfile.mkdtemp(prefix='learner_runs_')
+        cls.config = CONFIG
+        code, cls.straight_log = finish(start_learner('learner_a', CONFIG, cls.root, 'a'),
+                                        RUN_TIMEOUT)
+        cls.straight_code = code
+        cls.straight = read_rows(os.path.join(cls.root, 'a', 'episodes.csv'))
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.root, ignore_errors=True)
+
+    def run_folder(self, name):
+        return os.path.join(self.root, name)
+
+    def test_1_straight_run_writes_a_valid_run_folder(self):
+        self.assertEqual(self.straight_code, 0, self.straight_log[-3000:])
+        self.assertEqual([int(r['episode']) for r in self.straight], list(range(EPISODES)))
+        for row in self.straight:
+            self.assertGreater(int(row['steps']), 0)
+            ended = [row[k] == '1'
+                     for k in ('success', 'collision', 'hit_person', 'timeout')]
+            self.assertEqual(sum(ended), 1, row)
+        folder = self.run_folder('a')
+        for name in ('config.yaml', 'summary.json'):
+            self.assertTrue(os.path.isfile(os.path.join(folder, name)), name)
+        with open(os.path.join(folder, 'summary.json')) as stream:
+            summary = json.load(stream)
+        self.assertEqual(summary['status'], 'completed')
+        checkpoints = sorted(os.listdir(os.path.join(folder, 'checkpoints')))
+        self.assertIn('final.pt', checkpoints)
+        self.assertIn('checkpoint_%06d.pt' % EPISODES, checkpoints)
+
+    def test_2_same_seed_same_csv(self):
+        code, log = finish(start_learner('learner_b', self.config, self.root, 'b'),
+                           RUN_TIMEOUT)
+        self.assertEqual(code, 0, log[-3000:])
+        again = read_rows(os.path.join(self.run_folder('b'), 'episodes.csv'))
+        self.assertEqual(without_wall_clock(again), without_wall_clock(self.straight))
+
+    def test_3_kill_and_resume_matches_straight_run(self):
+        csv_path = os.path.join(self.run_folder('c'), 'episodes.csv')
+        proc = start_learner('learner_c', self.config, self.root, 'c')
+        self.assertTrue(interrupt_after_rows(proc, csv_path, 1, RUN_TIMEOUT, extra_wait=0.5),
+                        'the run ended before it could be interrupted')
+        code, log = finish(proc, 60.0)
+        self.assertEqual(code, 130, log[-3000:])
+        with open(os.path.join(self.run_folder('c'), 'summary.json')) as stream:
+            self.assertEqual(json.load(stream)['status'], 'interrupted')
+        self.assertLess(len(read_rows(csv_path)), EPISODES)
+        code, log = finish(start_learner('learner_c2', self.config, self.root, 'c',
+                                         resume=True), RUN_TIMEOUT)
+        self.assertEqual(code, 0, log[-3000:])
+        self.assertEqual(without_wall_clock(read_rows(csv_path)),
+                         without_wall_clock(self.straight))
+
+
+if __name__ == '__main__':
+    rospy.init_node('test_learner_runs')
+    rostest.rosrun(PKG, 'learner_runs', LearnerRuns)
