@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# Body of `make bench`: every benchmark, each printing its own table.
+# Body of `make bench`: every benchmark, each printing its own table. Targets are the
+# issues'; a benchmark never fails `make test`, only this command.
+#   make bench                    all of them, the 150-episode training run included
+#   BENCH_EPISODES=20 make bench  a shorter training run
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="/usr/bin:$PATH"
@@ -8,4 +11,37 @@ set +u
 # shellcheck disable=SC1091
 source catkin_ws/devel/setup.bash
 set -u
-echo "make bench: no benchmarks yet" >&2
+lib=catkin_ws/devel/lib
+out=$(mktemp -d)
+status=0
+
+section() { printf '\n== %s\n' "$1"; }
+
+section "simulator core (target >= 10000 ticks/s without camera, >= 400 with 80x60 camera)"
+"$lib/ekf_dqn_sim/sim_bench" config/worlds/track.yaml 20000 4000 | tee "$out/sim.txt" || status=1
+
+section "simulator through ROS, lockstep with a C++ echo (target >= 1000 ticks/s), ping-pong, peak RSS"
+/usr/bin/python3 src/ekf_dqn_sim/bench/lockstep_bench.py --ticks 5000 || status=1
+
+section "EKF core (targets: predict + update <= 10 us, P = 2 prediction <= 5 us)"
+"$lib/ekf_dqn_estimation/ekf_bench" | tee "$out/ekf.txt" || status=1
+
+section "EKF node throughput, event mode (target >= 5000 msgs/s, none dropped)"
+/usr/bin/python3 src/ekf_dqn_estimation/bench/node_throughput.py || status=1
+
+section "learner step without ROS (act + observe, one batch-64 update)"
+(cd src/ekf_dqn_learning/src && /usr/bin/python3 -m ekf_dqn_learning.bench) || status=1
+
+# Per-tick core costs from the runs above, to split the training run's wait for the
+# environment into simulator, EKF and transport.
+sim_us=$(awk -F'|' '/no camera/ {gsub(/ /, "", $5); print 1e6 / $5}' "$out/sim.txt")
+ekf_us=$(awk '/predict \+ odometry update/ {o = $(NF-1)} /predict \+ GPS update/ {g = $(NF-1)}
+              END {print o + g}' "$out/ekf.txt")
+
+episodes="${BENCH_EPISODES:-150}"
+section "training run through the full ROS stack, EKF-DQN(p=1), $episodes episodes (target <= 180 s for 150)"
+/usr/bin/python3 scripts/bench_training.py --episodes "$episodes" --sim-us "$sim_us" \
+  --ekf-us "$ekf_us" || status=1
+
+rm -rf "$out"
+exit $status

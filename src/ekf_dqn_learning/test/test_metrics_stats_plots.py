@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from scipy import stats as scipy_stats
 
-from ekf_dqn_learning.metrics import EpisodeRecord, RunMetrics, json_safe, moving_average
+from ekf_dqn_learning.metrics import (EpisodeRecord, RunMetrics, WallTimeSplit, json_safe,
+                                      moving_average)
 from ekf_dqn_learning.plots import plot_comparison, plot_scores
 from ekf_dqn_learning.stats import format_mean_ci, mean_ci95, student_t_test, welch_t_test
 
@@ -38,6 +39,18 @@ def test_run_metrics_summary():
     assert metrics.records[0].steps_per_s == 200.0
     assert json_safe({'a': [float('nan'), 1.0]}) == {'a': [None, 1.0]}
     assert math.isnan(RunMetrics().success_rate())
+
+
+def test_wall_time_split_shares_and_per_step_costs():
+    split = WallTimeSplit()
+    split.add(act=0.001, env=0.006, features=0.0, learn=0.003)
+    split.add(act=0.001, env=0.002, features=0.0, learn=0.007)
+    summary = split.summary()
+    assert summary['steps'] == 2
+    assert summary['share']['env'] == pytest.approx(0.4)
+    assert summary['share']['learn'] == pytest.approx(0.5)
+    assert summary['ms_per_step']['act'] == pytest.approx(1.0)
+    assert math.isnan(WallTimeSplit().summary()['share']['env'])
 
 
 def test_student_and_welch_t_tests_on_table_2():

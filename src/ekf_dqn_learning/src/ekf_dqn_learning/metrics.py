@@ -95,6 +95,37 @@ class RunMetrics:
         }
 
 
+class WallTimeSplit:
+    """Wall seconds per training step, split by who spent them.
+
+    act: the greedy forward pass; env: waiting for the environment (for the ROS stack:
+    transport + simulator + EKF); features: building the state vector; learn: replay write
+    and network updates.
+    """
+
+    PARTS = ('act', 'env', 'features', 'learn')
+
+    def __init__(self):
+        self.seconds = dict.fromkeys(self.PARTS, 0.0)
+        self.steps = 0
+
+    def add(self, **seconds):
+        for part, value in seconds.items():
+            self.seconds[part] += value
+        self.steps += 1
+
+    def summary(self):
+        total = sum(self.seconds.values())
+        return {
+            'steps': self.steps,
+            'seconds': dict(self.seconds),
+            'share': {p: (v / total if total > 0 else float('nan'))
+                      for p, v in self.seconds.items()},
+            'ms_per_step': {p: (1e3 * v / self.steps if self.steps else float('nan'))
+                            for p, v in self.seconds.items()},
+        }
+
+
 def json_safe(value):
     """NaN/inf are not JSON; write them as null."""
     if isinstance(value, float) and not math.isfinite(value):

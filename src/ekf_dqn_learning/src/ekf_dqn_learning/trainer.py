@@ -17,7 +17,7 @@ from .actions import ActionSet
 from .agents import Transition, make_agent
 from .errors import CheckpointError, ConfigError, LearnerError
 from .features import FeatureExtractor
-from .metrics import EpisodeRecord, RunMetrics
+from .metrics import EpisodeRecord, RunMetrics, WallTimeSplit
 from .run_io import RunDirectory, load_checkpoint, records_from_checkpoint, save_checkpoint
 from .seeding import episode_seed, seed_everything
 
@@ -65,6 +65,8 @@ class Trainer:
         self.handle_signals = handle_signals
         self.agent = None
         self.metrics = RunMetrics()
+        # Where this process's wall time per step went (not checkpointed: a diagnostic).
+        self.wall_split = WallTimeSplit()
         self._stop_requested = False
 
     def request_stop(self):
@@ -219,16 +221,23 @@ class Trainer:
         while not done:
             if self._stop_requested:
                 raise _StopRequested()
+            t_act = time.perf_counter()
             action, q_values = self.agent.act(state, greedy=not learn)
             q_sum += float(q_values.max())
+            t_env = time.perf_counter()
             obs, reward, done, info = self.env.step(action)
+            t_features = time.perf_counter()
             next_state = self.features.extract(obs)
             steps += 1
             episode_return += reward
+            t_learn = time.perf_counter()
             if learn:
                 # A timeout is not a property of the state, so it may bootstrap instead.
                 terminal = done and (terminal_on_timeout or not info.get('timeout', False))
                 self.agent.observe(Transition(state, action, reward, next_state, terminal))
+            self.wall_split.add(act=t_env - t_act, env=t_features - t_env,
+                                features=t_learn - t_features,
+                                learn=time.perf_counter() - t_learn)
             state = next_state
         mean_loss = self.agent.end_episode() if learn else float('nan')
         return EpisodeRecord(
@@ -290,6 +299,7 @@ class Trainer:
             'feature_source': self.features.source,
             'prediction_horizon': self.features.prediction_horizon,
             'features': list(self.features.names),
+            'wall_time_split': self.wall_split.summary(),
         })
         self.run.write_json('summary.json', summary)
 

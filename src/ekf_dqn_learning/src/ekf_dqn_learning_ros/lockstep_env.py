@@ -10,6 +10,7 @@ SimulatorLost naming what it still waits for, instead of hanging.
 import threading
 import time
 
+import rosgraph
 import rospy
 from geometry_msgs.msg import PoseWithCovarianceStamped, TwistStamped
 from nav_msgs.msg import Odometry
@@ -79,7 +80,12 @@ class LockstepEnv(MissionEnv):
     # ------------------------------------------------------------------ protocol
 
     def connect(self):
-        """Waits until the simulator (and the EKF) are up and connected to us."""
+        """Waits until the simulator (and the EKF) are up and every link to us is open.
+
+        Every link, not just one: a command that reaches the simulator but not yet the EKF
+        (its connection to our new publisher still being set up) would leave the EKF
+        waiting for it forever.
+        """
         deadline = time.monotonic() + self.connect_timeout
         try:
             rospy.wait_for_service('sim/reset', timeout=self.connect_timeout)
@@ -87,16 +93,41 @@ class LockstepEnv(MissionEnv):
             raise SimulatorLost('sim/reset did not appear within %.0f s: is simulator_node '
                                 'running?' % self.connect_timeout) from None
         self._reset = rospy.ServiceProxy('sim/reset', ResetEpisode, persistent=True)
-        waits = [(self._cmd, 'nav/cmd_vel has no subscriber (simulator or safety node)')]
-        waits += [(s, '%s has no publisher' % s.name) for s in self._subs
-                  if s.name.endswith(STATUS_TOPIC) or s.name.endswith(PREDICTION)]
-        for endpoint, problem in waits:
-            while endpoint.get_num_connections() == 0:
-                if time.monotonic() > deadline:
-                    raise SimulatorLost(problem)
-                if rospy.is_shutdown():
-                    raise SimulatorLost('ROS shut down while connecting')
-                time.sleep(0.05)
+        master = rosgraph.Master(rospy.get_name())
+        while True:
+            lacking = self._unconnected(master)
+            if not lacking:
+                return
+            if time.monotonic() > deadline:
+                raise SimulatorLost('not connected after %.0f s: %s'
+                                    % (self.connect_timeout, '; '.join(lacking)))
+            if rospy.is_shutdown():
+                raise SimulatorLost('ROS shut down while connecting')
+            time.sleep(0.05)
+
+    def _unconnected(self, master):
+        """What still lacks a link: topics whose peers the master knows but we don't reach."""
+        me = rospy.get_name()
+        publishers, subscribers, _ = master.getSystemState()
+        publishers, subscribers = dict(publishers), dict(subscribers)
+        lacking = []
+        peers = [n for n in subscribers.get(self._cmd.resolved_name, []) if n != me]
+        if not peers:
+            lacking.append('%s has no subscriber (simulator or safety node)'
+                           % self._cmd.resolved_name)
+        elif self._cmd.get_num_connections() < len(peers):
+            lacking.append('%s reaches %d of %s' % (self._cmd.resolved_name,
+                                                    self._cmd.get_num_connections(), peers))
+        for sub in self._subs:
+            peers = [n for n in publishers.get(sub.resolved_name, []) if n != me]
+            needed = sub.resolved_name.endswith(STATUS_TOPIC) or \
+                sub.resolved_name.endswith(PREDICTION)
+            if needed and not peers:
+                lacking.append('%s has no publisher' % sub.resolved_name)
+            elif sub.get_num_connections() < len(peers):
+                lacking.append('%s reached by %d of %s' % (sub.resolved_name,
+                                                           sub.get_num_connections(), peers))
+        return lacking
 
     def reset_mission(self, seed):
         if self._reset is None:

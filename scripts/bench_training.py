@@ -1,0 +1,81 @@
+#!/usr/bin/env python3
+"""One full training run through the ROS stack, timed: `make bench` runs it.
+
+Brings up simulator + EKF + learner in lockstep (launch/navigation.launch, no camera
+subscriber, so no camera rendering) on a private master port, trains --episodes episodes
+of --algo, and prints a table: wall time, steps/s, and where the learner's wall time per
+step went (network forward pass and updates vs waiting for the environment, which is ROS
+transport + simulator + EKF). `--sim-us` and `--ekf-us` (per tick, from sim_bench and
+ekf_bench in the same `make bench`) split the wait further.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--algo', default='ekf_dqn_p1')
+    parser.add_argument('--episodes', type=int, default=150)
+    parser.add_argument('--seed', type=int, default=0)
+    parser.add_argument('--port', type=int, default=11311 + 700 + os.getpid() % 200)
+    parser.add_argument('--sim-us', type=float, default=None,
+                        help='simulator core cost per tick (us), to split the wait')
+    parser.add_argument('--ekf-us', type=float, default=None,
+                        help='EKF core cost per tick (us), to split the wait')
+    parser.add_argument('--keep', help='runs root to keep the run in (default: a temp dir)')
+    args = parser.parse_args()
+
+    runs_root = args.keep or tempfile.mkdtemp(prefix='bench_training_')
+    cmd = ['roslaunch', '-p', str(args.port), os.path.join(ROOT, 'launch', 'navigation.launch'),
+           'algo:=' + args.algo, 'episodes:=%d' % args.episodes, 'seed:=%d' % args.seed,
+           'run_name:=bench', 'runs_root:=' + runs_root, 'overwrite:=true']
+    start = time.monotonic()
+    with open(os.path.join(runs_root, 'roslaunch.log'), 'w') as log:
+        subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, check=False)
+    wall = time.monotonic() - start
+    summary_path = os.path.join(runs_root, 'bench', 'summary.json')
+    if not os.path.exists(summary_path):
+        print('bench_training: the run wrote no summary; see %s/roslaunch.log' % runs_root)
+        return 1
+    with open(summary_path) as stream:
+        summary = json.load(stream)
+    split = summary['wall_time_split']
+    ms = split['ms_per_step']
+    per_step_ms = sum(ms.values())
+    print('| training run (%s, %d episodes, seed %d) | value |'
+          % (args.algo, args.episodes, args.seed))
+    print('|---|---|')
+    print('| status | %s |' % summary['status'])
+    print('| wall time, launch to exit | %.1f s |' % wall)
+    print('| wall time in episodes | %.1f s |' % summary['wall_s'])
+    print('| steps | %d |' % summary['total_steps'])
+    print('| training steps/s | %.0f |' % summary['steps_per_s'])
+    print('| success rate | %.1f %% |' % (100.0 * summary['success_rate']))
+    print('| reward average | %.2f |' % summary['mean_return'])
+    print('| learner: network forward (act) | %.3f ms/step (%.0f %%) |'
+          % (ms['act'], 100 * split['share']['act']))
+    print('| learner: replay + network update | %.3f ms/step (%.0f %%) |'
+          % (ms['learn'], 100 * split['share']['learn']))
+    print('| learner: state features | %.3f ms/step (%.0f %%) |'
+          % (ms['features'], 100 * split['share']['features']))
+    print('| waiting for the environment | %.3f ms/step (%.0f %%) |'
+          % (ms['env'], 100 * split['share']['env']))
+    if args.sim_us is not None and args.ekf_us is not None:
+        sim_ms, ekf_ms = args.sim_us / 1e3, args.ekf_us / 1e3
+        transport = ms['env'] - sim_ms - ekf_ms
+        for label, value in (('of which simulator core', sim_ms),
+                             ('of which EKF core', ekf_ms),
+                             ('of which ROS transport and node overhead', transport)):
+            print('| %s | %.3f ms/step (%.0f %%) |' % (label, value, 100 * value / per_step_ms))
+    return 0 if summary['status'] == 'completed' else 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())
