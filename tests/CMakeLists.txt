@@ -9,6 +9,10 @@ catkin_install_python(
   PROGRAMS
   nodes/msg_echo.py
   nodes/test_msgs_roundtrip.py
+  nodes/test_ekf_with_sim.py
+  nodes/test_ekf_bag.py
+  nodes/test_learner_failure.py
+  nodes/test_learner_runs.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

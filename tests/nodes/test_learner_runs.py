@@ -4,17 +4,19 @@ and kill-and-resume giving the run an uninterrupted one gives."""
 import json
 import os
 import shutil
+import sys
 import tempfile
 import unittest
 
 import rospy
 import rostest
 
-from learner_process import (finish, interrupt_after_rows, read_rows, start_learner,
-                             without_wall_clock)
+# catkin's devel-space relay runs this file from devel/lib: find the helpers beside it.
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from learner_process import (finish, interrupt_after_rows, read_rows,  # noqa: E402
+                             start_learner, without_wall_clock)
 
 PKG = 'ekf_dqn_system_tests'
-HERE = os.path.dirname(os.path.realpath(__file__))
 CONFIG = rospy.get_param('/learner_config', '')
 RUN_TIMEOUT = 240.0
 EPISODES = 3

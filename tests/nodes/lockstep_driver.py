@@ -1,0 +1,190 @@
+"""Drives simulator_node (and ekf_node) in lockstep from a rostest client.
+
+The driver plays the learner's part of the lockstep protocol: sim/reset with a seed, then
+for every tick k it waits until tick k is complete -- the simulator's mission/status
+manifest, every listed sensor topic, and (with the EKF) ekf/odom and ekf/prediction
+stamped t_k -- and answers with nav/cmd_vel stamped exactly t_k. Ticks are assembled by
+the learner's own ROS-free TickAssembler, so nothing depends on message timing.
+
+`scripted_route` is the waypoint controller of ekf_dqn_sim/scripted_policy.h (only the
+paper's three wheel-speed actions), steering on the ground-truth pose at the next target:
+it finishes track.yaml in 400 ticks without a collision.
+"""
+import collections
+import math
+import threading
+import time
+
+import rospy
+import yaml
+from geometry_msgs.msg import PoseWithCovarianceStamped, TwistStamped
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import Imu, NavSatFix, PointCloud2
+
+from ekf_dqn_learning.tick_sync import STATUS_TOPIC, TickAssembler
+from ekf_dqn_msgs.msg import MissionStatus, StatePrediction
+from ekf_dqn_msgs.srv import ResetEpisode
+
+WHEEL_RADIUS = 0.0975
+WHEEL_SEPARATION = 0.331
+# (w_l, w_r) rad/s: forward, turn right, turn left (paper Section 4.1).
+PAPER_ACTIONS = ((3.0, 3.0), (1.5, 1.0), (1.0, 1.5))
+
+SIM_TOPICS = collections.OrderedDict([
+    ('gps/fix', NavSatFix), ('imu/data', Imu), ('wheel_odom', Odometry),
+    ('sonar', PointCloud2), ('ground_truth/odom', Odometry),
+    ('initialpose', PoseWithCovarianceStamped)])
+EKF_TOPICS = collections.OrderedDict([('ekf/odom', Odometry),
+                                      ('ekf/prediction', StatePrediction)])
+
+
+class LockstepError(AssertionError):
+    """The stack did not answer the lockstep protocol in time."""
+
+
+def stamp_ns(stamp):
+    return stamp.secs * 10**9 + stamp.nsecs
+
+
+def ros_time(ns):
+    return rospy.Time(ns // 10**9, ns % 10**9)
+
+
+def wheels_to_twist(w_left, w_right):
+    """(v, omega) of the differential drive for wheel angular speeds (rad/s)."""
+    return (WHEEL_RADIUS * (w_left + w_right) / 2.0,
+            WHEEL_RADIUS * (w_right - w_left) / WHEEL_SEPARATION)
+
+
+def yaw_of(q):
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def wrap(angle):
+    return math.atan2(math.sin(angle), math.cos(angle))
+
+
+def load_targets(world_file):
+    with open(world_file) as stream:
+        world = yaml.safe_load(stream)
+    return [tuple(t['center']) for t in world['targets']]
+
+
+def scripted_route(targets, deadband=0.1):
+    """Controller(tick) -> (v, omega): bang-bang heading control toward the next target."""
+    def control(tick):
+        pose = tick.messages['ground_truth/odom'].pose.pose
+        goal = targets[min(tick.status.next_target, len(targets) - 1)]
+        bearing = wrap(math.atan2(goal[1] - pose.position.y, goal[0] - pose.position.x)
+                       - yaw_of(pose.orientation))
+        action = 2 if bearing > deadband else 1 if bearing < -deadband else 0
+        return wheels_to_twist(*PAPER_ACTIONS[action])
+    return control
+
+
+class LockstepDriver:
+    """`with_ekf`: also wait for ekf/odom + ekf/prediction of every tick before answering."""
+
+    def __init__(self, with_ekf=True, tick_timeout=10.0):
+        self.with_ekf = with_ekf
+        self.tick_timeout = tick_timeout
+        required = list(EKF_TOPICS) if with_ekf else []
+        self._assembler = TickAssembler(SIM_TOPICS, required)
+        self._cond = threading.Condition()
+        self.ekf_odom_stamps = collections.Counter()  # every ekf/odom received, by stamp
+        self.commands = []                            # every TwistStamped we published
+        self._stamp = None
+        self._subs = [rospy.Subscriber(STATUS_TOPIC, MissionStatus, self._on_status,
+                                       queue_size=1000, tcp_nodelay=True)]
+        topics = dict(SIM_TOPICS)
+        if with_ekf:
+            topics.update(EKF_TOPICS)
+        for topic, msg_type in topics.items():
+            self._subs.append(rospy.Subscriber(topic, msg_type, self._store, callback_args=topic,
+                                               queue_size=1000, tcp_nodelay=True))
+        self._cmd = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=100,
+                                    tcp_nodelay=True)
+        self._reset = None
+
+    def _store(self, msg, topic):
+        stamp = stamp_ns(msg.header.stamp)
+        with self._cond:
+            if topic == 'ekf/odom':
+                self.ekf_odom_stamps[stamp] += 1
+            self._assembler.add(topic, stamp, msg)
+            self._cond.notify_all()
+
+    def _on_status(self, msg):
+        with self._cond:
+            self._assembler.add_status(stamp_ns(msg.header.stamp), msg, msg.sensors)
+            self._cond.notify_all()
+
+    def connect(self, timeout=30.0):
+        """Waits for sim/reset and for every topic we need to be connected."""
+        deadline = time.monotonic() + timeout
+        rospy.wait_for_service('sim/reset', timeout=timeout)
+        self._reset = rospy.ServiceProxy('sim/reset', ResetEpisode)
+        # nav/cmd_vel: the simulator and the EKF (a command the EKF misses stalls it).
+        endpoints = [(self._cmd, 2 if self.with_ekf else 1)]
+        endpoints += [(s, 1) for s in self._subs
+                      if s.name.lstrip('/') in (STATUS_TOPIC, 'ground_truth/odom',
+                                                'ekf/odom', 'ekf/prediction')]
+        for endpoint, wanted in endpoints:
+            while endpoint.get_num_connections() < wanted:
+                if time.monotonic() > deadline or rospy.is_shutdown():
+                    raise LockstepError('%s: nobody connected within %.0f s'
+                                        % (endpoint.name, timeout))
+                time.sleep(0.05)
+
+    def reset(self, seed):
+        """Starts an episode; returns its tick 0."""
+        if self._reset is None:
+            self.connect()
+        resp = self._reset(seed=seed, randomize_start=False, use_start_pose=False)
+        if not resp.success:
+            raise LockstepError('sim/reset refused: %s' % resp.message)
+        t0 = stamp_ns(resp.stamp)
+        tick = self._wait_tick(t0 - 1, 'tick 0')
+        if tick.stamp_ns != t0 or tick.status.tick != 0:
+            raise LockstepError('expected tick 0 at %d ns, got tick %d at %d ns'
+                                % (t0, tick.status.tick, tick.stamp_ns))
+        return tick
+
+    def step(self, v, omega):
+        """Answers the current tick with (v, omega); returns the next tick."""
+        cmd = TwistStamped()
+        cmd.header.stamp = ros_time(self._stamp)
+        cmd.header.frame_id = 'base_link'
+        cmd.twist.linear.x = v
+        cmd.twist.angular.z = omega
+        self._cmd.publish(cmd)
+        self.commands.append(cmd)
+        return self._wait_tick(self._stamp, 'the tick after %d ns' % self._stamp)
+
+    def drive(self, seed, controller, max_ticks):
+        """Episode `seed` for up to `max_ticks` commands or until done: every tick, in order."""
+        ticks = [self.reset(seed)]
+        while not ticks[-1].status.done and len(ticks) <= max_ticks:
+            ticks.append(self.step(*controller(ticks[-1])))
+        return ticks
+
+    def _wait_tick(self, after_ns, what):
+        deadline = time.monotonic() + self.tick_timeout
+        with self._cond:
+            while True:
+                tick = self._assembler.take(after_ns)
+                if tick is not None:
+                    self._stamp = tick.stamp_ns
+                    return tick
+                remaining = deadline - time.monotonic()
+                if remaining <= 0 or rospy.is_shutdown():
+                    pending = [s for s in self._assembler.pending_stamps() if s > after_ns]
+                    missing = self._assembler.missing(pending[0]) if pending else {STATUS_TOPIC}
+                    raise LockstepError('no complete %s within %.1f s (missing %s)'
+                                        % (what, self.tick_timeout, ', '.join(sorted(missing))))
+                self._cond.wait(min(remaining, 0.5))
+
+    def close(self):
+        for sub in self._subs:
+            sub.unregister()
+        self._cmd.unregister()
