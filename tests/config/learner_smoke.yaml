@@ -5,3 +5,4 @@ run:
   seed: 4
   episodes: 3
   checkpoint_every: 1
+  eval_episodes: 2

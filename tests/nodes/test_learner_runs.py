@@ -81,6 +81,19 @@ class LearnerRuns(unittest.TestCase):
         self.assertEqual(without_wall_clock(read_rows(csv_path)),
                          without_wall_clock(self.straight))
 
+    def test_4_greedy_evaluation_of_the_final_checkpoint(self):
+        code, log = finish(start_learner('learner_eval', self.config, self.root, 'a',
+                                         mode='evaluate'), RUN_TIMEOUT)
+        self.assertEqual(code, 0, log[-3000:])
+        rows = read_rows(os.path.join(self.run_folder('a'), 'eval_episodes.csv'))
+        self.assertEqual(len(rows), 2)
+        self.assertTrue(all(float(r['epsilon']) == 0.0 for r in rows), rows)
+        with open(os.path.join(self.run_folder('a'), 'eval_summary.json')) as stream:
+            self.assertEqual(json.load(stream)['episodes'], 2)
+        # Evaluation must not touch the training record.
+        self.assertEqual(read_rows(os.path.join(self.run_folder('a'), 'episodes.csv')),
+                         self.straight)
+
 
 if __name__ == '__main__':
     rospy.init_node('test_learner_runs')

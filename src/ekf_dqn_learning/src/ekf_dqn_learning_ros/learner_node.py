@@ -71,18 +71,17 @@ class LearnerNode:
     def run(self):
         """Returns the process exit code: 0 done, 1 failed, 130 interrupted (resumable)."""
         if self.mode == 'evaluate':
-            self.trainer.evaluate(checkpoint=self.checkpoint)
-            report(self.trainer, 'evaluation')
+            metrics = self.trainer.evaluate(checkpoint=self.checkpoint)
+            report(self.trainer.run.path, 'greedy evaluation', metrics)
             return 0
         result = self.trainer.train(resume=self.resume, overwrite=self.overwrite)
-        report(self.trainer, result.status)
+        report(self.trainer.run.path, result.status, result.metrics)
         return 0 if result.completed else 130
 
 
-def report(trainer, status):
-    summary = trainer.metrics.summary()
-    rospy.loginfo('run %s %s: %s', trainer.run.path, status,
-                  ', '.join('%s=%s' % kv for kv in sorted(summary.items())))
+def report(run_path, status, metrics):
+    rospy.loginfo('run %s %s: %s', run_path, status,
+                  ', '.join('%s=%s' % kv for kv in sorted(metrics.summary().items())))
 
 
 def main():
