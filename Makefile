@@ -5,7 +5,7 @@ export PATH := /usr/bin:$(PATH)
 
 WS := catkin_ws
 CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
-	-DCMAKE_CXX_FLAGS="-Wall -Wextra"
+	-DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror"
 JOBS ?= 2
 # make run ALGO=dqn SEED=3 EPISODES=50 RUN=name RECORD=1 (empty = the defaults of run.sh)
 ALGO ?=

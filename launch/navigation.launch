@@ -42,6 +42,7 @@
         output="screen" required="true">
     <param name="config" value="$(arg config_dir)/learner/$(arg algo).yaml"/>
     <rosparam file="$(arg config_dir)/datum.yaml" command="load"/>
+    <rosparam file="$(arg config_dir)/robot.yaml" command="load"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="episodes" value="$(arg episodes)"/>
     <param name="run_name" value="$(arg run_name)"/>
@@ -51,8 +52,11 @@
     <param name="mode" value="$(arg mode)"/>
   </node>
 
+  <!-- The bag goes beside the run's CSV; the folder may not exist yet when this starts. -->
+  <arg name="bag_dir" value="$(eval arg('runs_root') + '/' + (arg('run_name') or arg('algo')))"/>
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
-        args="-O $(arg runs_root)/$(arg run_name)/run.bag --lz4
+        launch-prefix="bash -c 'mkdir -p $(arg bag_dir) &amp;&amp; exec &quot;$0&quot; &quot;$@&quot;'"
+        args="-O $(arg bag_dir)/run.bag --lz4
               /clock gps/fix imu/data wheel_odom sonar ground_truth/odom mission/status
               initialpose ekf/odom ekf/prediction nav/cmd_vel learner/episode tf tf_static"/>
 </launch>

@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   # ROS 1 core, build system, launch, test and bag tooling
   ros-core-dev catkin python3-catkin-pkg python3-rospy python3-roslaunch
-  python3-rostopic python3-rosgraph-msgs python3-rosunit python3-rostest librostest-dev
+  python3-rostopic python3-rosgraph python3-rosgraph-msgs python3-rosunit python3-rostest librostest-dev
   rosbash librosbag-dev python3-rosbag ros-message-generation ros-message-runtime
   python3-genpy python3-gencpp
   # messages and tf2
@@ -27,7 +27,7 @@ packages=(
   # tests and lint
   googletest libgtest-dev python3-pytest catkin-lint clang-format flake8
   # build tools
-  build-essential cmake git
+  build-essential cmake git pkgconf
 )
 
 missing=()

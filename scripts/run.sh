@@ -24,13 +24,17 @@ folder="runs/$run"
   { echo "make run: no config/learner/$algo.yaml (ALGO is one of: $(cd config/learner && ls -- *.yaml | sed 's/\.yaml//' | tr '\n' ' '))" >&2; exit 2; }
 
 resume=false
+status=none
 if [ -f "$folder/summary.json" ]; then
   status=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["status"])' "$folder/summary.json")
-  if [ "$status" = completed ]; then
-    echo "make run: $folder holds a finished run; pass RUN=<other name> or remove it" >&2
-    exit 2
-  fi
-  echo "make run: resuming the interrupted run in $folder"
+fi
+if [ "$status" = completed ]; then
+  echo "make run: $folder holds a finished run; pass RUN=<other name> or remove it" >&2
+  exit 2
+fi
+# A run killed too hard to write its summary still has its periodic checkpoints.
+if compgen -G "$folder/checkpoints/checkpoint_*.pt" >/dev/null; then
+  echo "make run: resuming the unfinished run in $folder (status: $status)"
   resume=true
 fi
 mkdir -p "$folder"

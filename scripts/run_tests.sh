@@ -26,10 +26,7 @@ echo "== gtest + rostest (catkin run_tests)"
 (cd catkin_ws && catkin_make run_tests -j1) || status=1
 
 echo "== pytest (ROS-free modules)"
-/usr/bin/python3 -m pytest -q --junitxml="$results/pytest/pytest.xml"
-code=$?
-# 5 = no test collected: not an error while no package has Python unit tests yet.
-[ $code -eq 0 ] || [ $code -eq 5 ] || status=1
+/usr/bin/python3 -m pytest -q --junitxml="$results/pytest/pytest.xml" || status=1
 
 echo "== summary"
 scripts/test_summary.py "$results" || status=1

@@ -68,7 +68,9 @@ class LearnerRuns(unittest.TestCase):
     def test_3_kill_and_resume_matches_straight_run(self):
         csv_path = os.path.join(self.run_folder('c'), 'episodes.csv')
         proc = start_learner('learner_c', self.config, self.root, 'c')
-        self.assertTrue(interrupt_after_rows(proc, csv_path, 1, RUN_TIMEOUT, extra_wait=0.5),
+        # At once after the first row: the learner has just started the second episode, so
+        # the interrupt lands mid-episode however short the episodes are.
+        self.assertTrue(interrupt_after_rows(proc, csv_path, 1, RUN_TIMEOUT, extra_wait=0.05),
                         'the run ended before it could be interrupted')
         code, log = finish(proc, 60.0)
         self.assertEqual(code, 130, log[-3000:])

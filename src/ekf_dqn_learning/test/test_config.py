@@ -57,6 +57,13 @@ def test_mistyped_value_is_rejected(tmp_path):
         load_config(path)
 
 
+def test_nan_in_a_yaml_file_names_file_and_key(tmp_path):
+    path = write(tmp_path, 'nan.yaml', 'reward:\n  target_bonus: .nan\n')
+    with pytest.raises(ConfigError) as err:
+        load_config(path)
+    assert err.value.key == 'reward.target_bonus' and 'nan.yaml' in str(err.value)
+
+
 def test_malformed_yaml_names_the_file(tmp_path):
     path = write(tmp_path, 'broken.yaml', 'run: {name: [unclosed\n')
     with pytest.raises(ConfigError, match='malformed YAML') as err:
@@ -97,6 +104,10 @@ def test_extends_cycle_is_reported(tmp_path):
     ({'qlearning': {'bins': [4, 4]}}, 'qlearning.bins'),
     ({'qlearning': {'state_features': ['x', 'z', 'v']}}, 'qlearning.state_features'),
     ({'run': {'episodes': 0}}, 'run.episodes'),
+    ({'reward': {'target_bonus': float('nan')}}, 'reward.target_bonus'),
+    ({'dqn': {'learning_rate': float('inf')}}, 'dqn.learning_rate'),
+    ({'features': {'position_center': [0.0, float('nan')]}}, 'features.position_center[1]'),
+    ({'dqn': {'double_dqn': True, 'target_network': False}}, 'dqn.double_dqn'),
 ])
 def test_semantic_checks_name_the_key(override, key):
     with pytest.raises(ConfigError) as err:

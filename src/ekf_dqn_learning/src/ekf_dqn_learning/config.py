@@ -7,6 +7,7 @@ of hours into a run.
 """
 
 import copy
+import math
 import os
 
 import yaml
@@ -211,6 +212,8 @@ def _coerce(value, expected, source, dotted):
     if isinstance(expected, float):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ConfigError(source, 'expected a number, got %r' % (value,), key=dotted)
+        if not math.isfinite(value):
+            raise ConfigError(source, 'expected a finite number, got %r' % (value,), key=dotted)
         return float(value)
     if isinstance(expected, int):
         if isinstance(value, bool) or not isinstance(value, int):
@@ -259,6 +262,10 @@ def validate(config, source):
         raise ConfigError(source, 'must be [x, y]', key='features.position_center')
     if any(width <= 0 for width in config['dqn']['hidden_layers']):
         raise ConfigError(source, 'layer widths must be > 0', key='dqn.hidden_layers')
+    if config['dqn']['double_dqn'] and not config['dqn']['target_network']:
+        # Double DQN picks with the online network and evaluates with the target one;
+        # without a target network it silently degenerates to plain DQN.
+        raise ConfigError(source, 'needs dqn.target_network: true', key='dqn.double_dqn')
     _validate_algorithm_source(config, source)
     _validate_qlearning(config['qlearning'], source)
 

@@ -1,7 +1,7 @@
 """A trained agent as a plain controller: Observation -> action -> (v, omega).
 
-For the realtime demo mode of the ROS node, where nothing learns and there are no episodes
-to drive: load a checkpoint once, then call command(obs) every tick.
+For driving a robot with a trained network where nothing learns and there are no episodes
+(a realtime demo, a real robot): load a checkpoint once, then call command(obs) every tick.
 """
 
 from .actions import ActionSet

@@ -119,6 +119,8 @@ class Trainer:
         # A stop between an episode's CSV row and its snapshot leaves one record more than
         # the checkpoint; resume replays that episode, so report the checkpoint.
         self.metrics = RunMetrics(self.metrics.records[:snapshot['episodes_done']])
+        # The CSV may hold that extra row, or a row torn by the interrupt itself.
+        self.run.episodes.rewrite(self.metrics.records)
         checkpoint = self._write_checkpoint(snapshot)
         LOG.warning('%s after %d episodes; checkpoint %s (resume continues from episode %d)',
                     status, len(self.metrics), checkpoint, len(self.metrics))

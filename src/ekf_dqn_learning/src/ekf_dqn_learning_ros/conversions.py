@@ -1,8 +1,8 @@
 """ROS messages -> the learner's plain Observation data."""
 
-import math
-
-from ekf_dqn_learning.observation import MissionState, Observation, PredictedState
+from ekf_dqn_learning.observation import (MissionState, Observation, PredictedState,
+                                          yaw_from_quaternion)
+from sensor_msgs import point_cloud2
 
 
 def stamp_ns(stamp):
@@ -11,7 +11,12 @@ def stamp_ns(stamp):
 
 def yaw_of(quaternion):
     q = quaternion
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+    return yaw_from_quaternion(q.x, q.y, q.z, q.w)
+
+
+def sonar_ranges(cloud):
+    """The 16 ranges, in ring order, of the simulator's sonar PointCloud2 (field `range`)."""
+    return tuple(float(p[0]) for p in point_cloud2.read_points(cloud, field_names=('range',)))
 
 
 def mission_state(status):
@@ -31,10 +36,9 @@ def predicted_states(prediction):
             for s in prediction.states]
 
 
-def observation(tick, gps_xy, odom, imu, yaw, sonar_ranges=None, prediction=None):
+def observation(tick, gps_xy, v, omega, yaw, sonar=None, prediction=None):
     """Builds tick k's Observation; `gps_xy` is the latest fix in map ENU (held between fixes)."""
     return Observation(
-        stamp=tick.stamp_ns * 1e-9, gps_x=gps_xy[0], gps_y=gps_xy[1],
-        odom_v=odom.twist.twist.linear.x, imu_omega=imu.angular_velocity.z,
-        mission=mission_state(tick.status), yaw=yaw, sonar_ranges=sonar_ranges,
+        stamp=tick.stamp_ns * 1e-9, gps_x=gps_xy[0], gps_y=gps_xy[1], odom_v=v, imu_omega=omega,
+        mission=mission_state(tick.status), yaw=yaw, sonar_ranges=sonar,
         predictions=predicted_states(prediction) if prediction is not None else [])

@@ -36,6 +36,12 @@ class LearnerNode:
         # The GPS datum belongs to the world, not the learner: the launch file sets it once.
         datum = rospy.get_param('~datum', self.config['features']['gps_datum'])
         self.config['features']['gps_datum'] = {**DEFAULT_DATUM, **datum}
+        # So is the drive: actions become twists here and wheel speeds again in the
+        # simulator, with the same config/robot.yaml (the launch files load it as ~robot).
+        robot = rospy.get_param('~robot', {})
+        for key in ('wheel_radius', 'wheel_separation'):
+            if key in robot:
+                self.config['robot'][key] = float(robot[key])
         self.mode = rospy.get_param('~mode', 'train')
         if self.mode not in ('train', 'evaluate'):
             raise LearnerError("~mode must be 'train' or 'evaluate', not %r" % self.mode)
@@ -46,6 +52,7 @@ class LearnerNode:
             ActionSet.from_config(self.config), self.config['features']['gps_datum'],
             RewardFunction.from_config(self.config),
             need_prediction=self.config['features']['source'] == 'ekf_prediction',
+            need_sonar=self.config['features']['sonar'],
             randomize_start=rospy.get_param('~randomize_start', False),
             step_timeout=rospy.get_param('~step_timeout', 5.0),
             connect_timeout=rospy.get_param('~connect_timeout', 30.0))
@@ -100,5 +107,9 @@ def main():
     except (LearnerError, SimulatorLost) as exc:
         rospy.logfatal('learner stopped: %s', exc)
         code = 1
+    except KeyboardInterrupt:
+        # Outside the training loop (start-up, evaluation): nothing to checkpoint.
+        rospy.logwarn('learner interrupted')
+        code = 130
     rospy.signal_shutdown('learner finished')
     return code

@@ -14,9 +14,10 @@ import rosgraph
 import rospy
 from geometry_msgs.msg import PoseWithCovarianceStamped, TwistStamped
 from nav_msgs.msg import Odometry
-from sensor_msgs.msg import Imu, NavSatFix
+from sensor_msgs.msg import Imu, NavSatFix, PointCloud2
 
 from ekf_dqn_learning.env import MissionEnv
+from ekf_dqn_learning.errors import ObservationError
 from ekf_dqn_learning.geodesy import EnuFrame
 from ekf_dqn_learning.tick_sync import STATUS_TOPIC, TickAssembler
 from ekf_dqn_msgs.msg import MissionStatus, StatePrediction
@@ -24,7 +25,7 @@ from ekf_dqn_msgs.srv import ResetEpisode
 
 from . import conversions
 
-GPS, IMU, ODOM, START = 'gps/fix', 'imu/data', 'wheel_odom', 'initialpose'
+GPS, IMU, ODOM, START, SONAR = 'gps/fix', 'imu/data', 'wheel_odom', 'initialpose', 'sonar'
 PREDICTION = 'ekf/prediction'
 
 
@@ -34,8 +35,9 @@ class SimulatorLost(RuntimeError):
 
 class LockstepEnv(MissionEnv):
 
-    def __init__(self, actions, datum, reward_fn, need_prediction, randomize_start=False,
-                 step_timeout=5.0, connect_timeout=30.0, reset_attempts=3):
+    def __init__(self, actions, datum, reward_fn, need_prediction, need_sonar=False,
+                 randomize_start=False, step_timeout=5.0, connect_timeout=30.0,
+                 reset_attempts=3):
         super().__init__(reward_fn)
         self.actions = actions
         self.enu = EnuFrame(datum['latitude'], datum['longitude'], datum['altitude'])
@@ -45,9 +47,12 @@ class LockstepEnv(MissionEnv):
         self.reset_attempts = reset_attempts
         self.need_prediction = need_prediction
         required = [PREDICTION] if need_prediction else []
-        self._assembler = TickAssembler([GPS, IMU, ODOM, START], required)
+        used = [GPS, IMU, ODOM, START] + ([SONAR] if need_sonar else [])
+        self._assembler = TickAssembler(used, required)
         self._cond = threading.Condition()
         self._stamp_ns = None
+        self._episode = None
+        self._tick = None
         self._gps_xy = None
         self._held = {}
         self._start_yaw = 0.0
@@ -59,6 +64,8 @@ class LockstepEnv(MissionEnv):
                                        queue_size=100, tcp_nodelay=True)]
         if need_prediction:
             self._subs.append(self._subscribe(PREDICTION, StatePrediction))
+        if need_sonar:
+            self._subs.append(self._subscribe(SONAR, PointCloud2))
         self._cmd = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10,
                                     tcp_nodelay=True)
         self._reset = None
@@ -153,6 +160,7 @@ class LockstepEnv(MissionEnv):
                                                           tick.status.tick, tick.stamp_ns))
             self._gps_xy = None
             self._held = {}
+            self._episode = resp.episode
             return self._observe(tick)
         raise AssertionError('unreachable')
 
@@ -164,8 +172,14 @@ class LockstepEnv(MissionEnv):
         cmd.twist.linear.x = v
         cmd.twist.angular.z = omega
         self._cmd.publish(cmd)
-        return self._observe(self._wait_tick(self._stamp_ns, 'the tick after %d ns'
-                                             % self._stamp_ns))
+        tick = self._wait_tick(self._stamp_ns, 'the tick after %d ns' % self._stamp_ns)
+        status = tick.status
+        if status.episode != self._episode or status.tick != self._tick + 1:
+            # Someone else reset or drove the simulator: the transition would be a lie.
+            raise SimulatorLost('expected tick %d of episode %d after our command, got tick %d '
+                                'of episode %d: is another node driving the simulator?'
+                                % (self._tick + 1, self._episode, status.tick, status.episode))
+        return self._observe(tick)
 
     # ------------------------------------------------------------------ internals
 
@@ -202,6 +216,7 @@ class LockstepEnv(MissionEnv):
         """Tick k's Observation; a sensor absent from tick k (slower rate, dropout) holds
         its last value, as a real driver's consumer would."""
         self._stamp_ns = tick.stamp_ns
+        self._tick = tick.status.tick
         msgs = tick.messages
         if START in msgs:
             pose = msgs[START].pose.pose
@@ -213,18 +228,25 @@ class LockstepEnv(MissionEnv):
         if GPS in msgs and msgs[GPS].status.status >= 0:
             fix = msgs[GPS]
             self._gps_xy = self.enu.from_geodetic(fix.latitude, fix.longitude, fix.altitude)[:2]
-        self._held.update({t: m for t, m in msgs.items() if t in (ODOM, IMU)})
-        missing = [t for t in (ODOM, IMU) if t not in self._held]
-        if self._gps_xy is None or missing:
-            raise SimulatorLost('tick %d of episode %d lacks %s' % (
-                tick.status.tick, tick.status.episode,
-                ', '.join(missing + ([GPS + ' or ' + START] if self._gps_xy is None else []))))
-        odom = self._held[ODOM]
-        odom_yaw = conversions.yaw_of(odom.pose.pose.orientation)
-        if self._odom_yaw0 is None:
-            self._odom_yaw0 = odom_yaw
-        # Heading by dead reckoning from the start pose: the only heading a DQN state may
-        # use without the EKF.
-        yaw = self._start_yaw + odom_yaw - self._odom_yaw0
-        return conversions.observation(tick, self._gps_xy, odom, self._held[IMU], yaw,
-                                       prediction=msgs.get(PREDICTION))
+        self._held.update({t: m for t, m in msgs.items() if t in (ODOM, IMU, SONAR)})
+        if self._gps_xy is None:
+            raise ObservationError('tick %d of episode %d has neither a GPS fix nor an '
+                                   'initial pose' % (tick.status.tick, tick.status.episode))
+        # After a reset the robot stands still: until the first odometry / IMU message of
+        # an episode (dropout configured in sensors.yaml), its speeds are zero.
+        odom, imu = self._held.get(ODOM), self._held.get(IMU)
+        v = odom.twist.twist.linear.x if odom is not None else 0.0
+        omega = imu.angular_velocity.z if imu is not None else 0.0
+        yaw = self._start_yaw
+        if odom is not None:
+            odom_yaw = conversions.yaw_of(odom.pose.pose.orientation)
+            if self._odom_yaw0 is None:
+                self._odom_yaw0 = odom_yaw
+            # Heading by dead reckoning from the start pose: the only heading a DQN state
+            # may use without the EKF.
+            yaw += odom_yaw - self._odom_yaw0
+        sonar = self._held.get(SONAR)
+        return conversions.observation(
+            tick, self._gps_xy, v, omega, yaw,
+            sonar=conversions.sonar_ranges(sonar) if sonar is not None else None,
+            prediction=msgs.get(PREDICTION))
