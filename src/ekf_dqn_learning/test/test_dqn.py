@@ -123,3 +123,30 @@ def test_dqn_learns_the_corridor(tmp_path):
     # Greedy: straight to the target, 0.9 m of approach plus the +1 of the target.
     assert evaluation.success_rate() == 1.0
     assert np.mean(evaluation.returns()) == pytest.approx(1.9, abs=1e-6)
+
+
+def _set_bias(network, bias):
+    linear = [m for m in network.modules() if isinstance(m, torch.nn.Linear)]
+    with torch.no_grad():
+        linear[0].weight.zero_()
+        linear[0].bias.copy_(torch.tensor(bias))
+
+
+@pytest.mark.parametrize('target_network,double_dqn,expected', [
+    (False, False, 0.5 + 0.9 * 1.0),  # max over the online network
+    (True, False, 0.5 + 0.9 * 5.0),   # max over the target network
+    (True, True, 0.5 + 0.9 * 2.0),    # online argmax (action 0), valued by the target network
+])
+def test_td_targets_pick_and_value_with_the_right_network(target_network, double_dqn, expected):
+    # One linear layer with zero weights: Q(s) is its bias, so every case is exact.
+    agent = DQNAgent(1, 2, ExponentialSchedule(1.0, 0.995, 0.01), seed=0, gamma=0.9,
+                     hidden_layers=(), target_network=target_network, double_dqn=double_dqn)
+    _set_bias(agent.online, [1.0, 0.0])
+    if agent.target is not None:
+        _set_bias(agent.target, [2.0, 5.0])
+    rewards = torch.tensor([0.5, 0.5])
+    next_states = torch.zeros(2, 1)
+    dones = torch.tensor([0.0, 1.0])
+    targets = agent.td_targets(rewards, next_states, dones)
+    assert targets[0].item() == pytest.approx(expected)
+    assert targets[1].item() == pytest.approx(0.5)  # terminal: no bootstrap

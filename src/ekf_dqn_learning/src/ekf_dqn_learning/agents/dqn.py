@@ -123,15 +123,7 @@ class DQNAgent(Agent):
         self.replay.gather(indices, self._np_states, self._np_actions, self._np_rewards,
                            self._np_next, self._np_dones)
         predicted = self.online(self._t_states).gather(1, self._t_actions).squeeze(1)
-        with torch.no_grad():
-            bootstrap_net = self.target if self.target is not None else self.online
-            next_q = bootstrap_net(self._t_next)
-            if self.double_dqn:
-                chosen = self.online(self._t_next).argmax(dim=1, keepdim=True)
-                next_value = next_q.gather(1, chosen).squeeze(1)
-            else:
-                next_value = next_q.max(dim=1).values
-            targets = self._t_rewards + self.gamma * (1.0 - self._t_dones) * next_value
+        targets = self.td_targets(self._t_rewards, self._t_next, self._t_dones)
         loss = self.loss_fn(predicted, targets)
         # The per-layer gradients are views of this buffer, so one fill zeroes them all.
         self._flat_params.grad.zero_()
@@ -143,6 +135,20 @@ class DQNAgent(Agent):
         if self.target is not None and self.updates % self.target_sync_every == 0:
             self.target.load_state_dict(self.online.state_dict())
         return float(loss.item())
+
+    def td_targets(self, rewards, next_states, dones):
+        """r + gamma (1 - done) Q(s', a*) (Eq. 1 / Eq. 12): a* = argmax of the bootstrap
+        network (the target network if any) for DQN, argmax of the online network evaluated
+        by the target network for Double DQN."""
+        with torch.no_grad():
+            bootstrap_net = self.target if self.target is not None else self.online
+            next_q = bootstrap_net(next_states)
+            if self.double_dqn:
+                chosen = self.online(next_states).argmax(dim=1, keepdim=True)
+                next_value = next_q.gather(1, chosen).squeeze(1)
+            else:
+                next_value = next_q.max(dim=1).values
+            return rewards + self.gamma * (1.0 - dones) * next_value
 
     def state_dict(self):
         state = super().state_dict()
