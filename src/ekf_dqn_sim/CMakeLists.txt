@@ -35,6 +35,7 @@ add_library(sim_core
   src/core/physics_world.cpp
   src/core/sensors.cpp
   src/core/simulator.cpp
+  src/core/validate.cpp
   src/core/world_config.cpp
 )
 target_include_directories(sim_core PUBLIC include)
@@ -70,8 +71,8 @@ install(TARGETS sim_bench sim_bench_echo sim_bench_ping_pong sim_core simulator_
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY bench launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS bench/lockstep_bench.py test/lockstep_client.py
-  test/realtime_rates_client.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS bench/lockstep_bench.py test/bad_params_client.py
+  test/lockstep_client.py test/realtime_rates_client.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # The package is symlinked into scratch workspaces; the worlds live in the repo.
 get_filename_component(_pkg_real "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
@@ -85,6 +86,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_camera.cpp
     test/test_world_file.cpp
     test/test_solvability.cpp
+    test/test_validate.cpp
     test/test_main.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_compile_definitions(test_sim_core PRIVATE
@@ -94,4 +96,5 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/lockstep.test DEPENDENCIES simulator_node)
   add_rostest(test/realtime_rates.test DEPENDENCIES simulator_node)
+  add_rostest(test/bad_params.test DEPENDENCIES simulator_node)
 endif()

@@ -1,6 +1,9 @@
 #!/usr/bin/python3
 """rostest client: in lockstep the simulator never advances without a command
-and advances exactly one tick per command; the tick manifest is complete."""
+and advances exactly one tick per command; the tick manifest is complete.
+
+No assertion depends on wall-clock speed: positive checks poll with generous timeouts
+(failure guards, GUARD s), and "nothing happens" checks only wait a while."""
 import collections
 import math
 import threading
@@ -19,6 +22,16 @@ from sensor_msgs.msg import Imu, NavSatFix, PointCloud2
 TOPICS = {'gps/fix': NavSatFix, 'imu/data': Imu, 'wheel_odom': Odometry,
           'sonar': PointCloud2, 'ground_truth/odom': Odometry,
           'initialpose': PoseWithCovarianceStamped}
+GUARD = 30.0  # s; only reached when something is broken
+
+
+def wait_until(predicate, timeout=GUARD):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if predicate():
+            return True
+        time.sleep(0.005)
+    return predicate()
 
 
 class LockstepTest(unittest.TestCase):
@@ -31,17 +44,20 @@ class LockstepTest(unittest.TestCase):
         cls.clock = []
         cls.truth = {}
         cls.messages = []
-        for name, typ in TOPICS.items():
-            rospy.Subscriber(name, typ, cls.on_topic, callback_args=name, tcp_nodelay=True)
-        rospy.Subscriber('/clock', Clock, cls.on_clock, tcp_nodelay=True)
-        rospy.Subscriber('mission/status', MissionStatus, cls.on_status, tcp_nodelay=True)
+        subs = [rospy.Subscriber(name, typ, cls.on_topic, callback_args=name, tcp_nodelay=True)
+                for name, typ in TOPICS.items()]
+        subs.append(rospy.Subscriber('/clock', Clock, cls.on_clock, tcp_nodelay=True))
         cls.cmd = rospy.Publisher('cmd_vel', TwistStamped, queue_size=10)
-        rospy.wait_for_service('sim/reset', timeout=30)
+        rospy.wait_for_service('sim/reset', timeout=GUARD)
         cls.reset = rospy.ServiceProxy('sim/reset', ResetEpisode)
-        end = time.time() + 10
-        while cls.cmd.get_num_connections() == 0 and time.time() < end:
-            time.sleep(0.05)
-        time.sleep(0.5)  # let every subscription connect before tick 0 goes out
+        # Every link open before the tests' episodes start (instead of a fixed sleep).
+        assert wait_until(lambda: all(s.get_num_connections() > 0 for s in subs)), \
+            'sensor subscriptions did not connect'
+        assert wait_until(lambda: cls.cmd.get_num_connections() > 0), 'cmd_vel did not connect'
+        # mission/status last: its first subscriber releases the launch episode's tick 0
+        # (wait_for_subscriber), which must be in before a test clears the list.
+        rospy.Subscriber('mission/status', MissionStatus, cls.on_status, tcp_nodelay=True)
+        assert wait_until(lambda: len(cls.statuses) > 0), 'no tick 0 of the first episode'
 
     @classmethod
     def on_topic(cls, msg, name):
@@ -61,14 +77,18 @@ class LockstepTest(unittest.TestCase):
         with cls.lock:
             cls.statuses.append(msg)
 
-    def wait_statuses(self, n, timeout=5.0):
-        end = time.time() + timeout
-        while time.time() < end:
+    def wait_statuses(self, n, timeout=GUARD):
+        def have():
             with self.lock:
-                if len(self.statuses) >= n:
-                    return True
-            time.sleep(0.005)
-        return False
+                return len(self.statuses) >= n
+        return wait_until(have, timeout)
+
+    def manifests_complete(self):
+        """True once every topic of every received manifest (and /clock) is in."""
+        with self.lock:
+            return all(s.header.stamp.to_nsec() in self.clock and
+                       all(s.header.stamp.to_nsec() in self.stamps[t] for t in s.sensors)
+                       for s in self.statuses)
 
     def send(self, stamp, v=0.25, w=0.0):
         msg = TwistStamped()
@@ -111,8 +131,9 @@ class LockstepTest(unittest.TestCase):
             self.assertEqual(now.tick, k)
             self.assertEqual(now.header.stamp.to_nsec() - last.header.stamp.to_nsec(), period_ns)
 
-        # Every topic of every manifest arrived with that stamp; /clock too.
-        time.sleep(0.2)
+        # Every topic of every manifest arrived with that stamp; /clock too. Topics are
+        # separate connections: wait for them, then assert for a message naming the gap.
+        wait_until(self.manifests_complete)
         with self.lock:
             for s in self.statuses:
                 t = s.header.stamp.to_nsec()
@@ -125,7 +146,8 @@ class LockstepTest(unittest.TestCase):
         last = self.statuses[-1]
         self.send(last.header.stamp, v=float('nan'))
         self.assertTrue(self.wait_statuses(len(self.statuses) + 1))
-        time.sleep(0.1)
+        self.assertTrue(wait_until(lambda: self.statuses[-1].header.stamp.to_nsec() in self.truth),
+                        'no ground truth of the tick after the NaN command')
         with self.lock:
             a = self.truth[last.header.stamp.to_nsec()]
             b = self.truth[self.statuses[-1].header.stamp.to_nsec()]
@@ -150,16 +172,15 @@ class LockstepTest(unittest.TestCase):
             self.send(self.statuses[-1].header.stamp, v=0.2, w=0.3 if k % 20 < 10 else -0.3)
             self.assertTrue(self.wait_statuses(k + 2))
         t0 = self.statuses[0].header.stamp
+
         # Topics are separate connections: wait until every manifest entry is in.
-        end = time.time() + 5.0
-        while time.time() < end:
+        def complete():
             with self.lock:
                 have = set((n, m.header.stamp.to_nsec()) for n, m in self.messages)
                 want = set((t, s.header.stamp.to_nsec()) for s in self.statuses
                            for t in s.sensors)
-            if want <= have:
-                break
-            time.sleep(0.01)
+            return want <= have
+        self.assertTrue(wait_until(complete), 'manifest entries missing after %d s' % GUARD)
         with self.lock:
             # Stragglers of the previous episode (stamp < t0) are not part of this one.
             out = [(n, m) for n, m in self.messages if m.header.stamp >= t0]

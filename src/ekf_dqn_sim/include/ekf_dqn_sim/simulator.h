@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,26 @@ struct SimConfig {
   // Uncertainty reported with the start pose (initialpose covariance).
   double start_sigma_xy = 0.05, start_sigma_theta = 0.05;
 };
+
+// A SimConfig value outside its allowed range. param() is the parameter's name
+// relative to simulator_node's private namespace (e.g. "gps/dropout"), so the
+// node can report the resolved name; what() is "<param> <reason>".
+class ConfigError : public std::invalid_argument {
+ public:
+  ConfigError(const std::string& param, const std::string& reason)
+      : std::invalid_argument(param + " " + reason), param_(param), reason_(reason) {}
+  const std::string& param() const { return param_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string param_, reason_;
+};
+
+// Checks every SimConfig value against its range (README, "Parameters"): NaN and
+// Inf are rejected everywhere, sigmas >= 0, probabilities in [0, 1], rates in
+// (0, 1 / control_period], min < max ranges, FOVs in (0, 180) deg, ... Throws
+// ConfigError on the first violation. The Simulator constructor calls it.
+void validate(const SimConfig& c);
 
 struct TickOutput {
   MissionState mission;

@@ -7,10 +7,19 @@
 #include "ekf_dqn_sim/people.h"
 
 namespace ekf_dqn_sim {
+namespace {
+
+// Validates before any member is built from the config.
+const SimConfig& checked(const SimConfig& c) {
+  validate(c);
+  return c;
+}
+
+}  // namespace
 
 Simulator::Simulator(WorldConfig world, SimConfig config)
     : world_(std::move(world)),
-      cfg_(config),
+      cfg_(checked(config)),
       physics_(world_, cfg_.robot),
       mission_(world_.targets, cfg_.max_steps),
       caster_(world_, cfg_.camera),
@@ -23,9 +32,6 @@ Simulator::Simulator(WorldConfig world, SimConfig config)
       odom_every_(periodTicks(cfg_.odom.rate_hz, cfg_.control_period)),
       sonar_every_(periodTicks(cfg_.sonar.rate_hz, cfg_.control_period)),
       camera_every_(periodTicks(cfg_.camera.rate_hz, cfg_.control_period)) {
-  if (!(cfg_.control_period > 0.0)) throw std::invalid_argument("control_period must be > 0");
-  if (cfg_.substeps < 1) throw std::invalid_argument("substeps must be >= 1");
-  if (cfg_.max_steps < 1) throw std::invalid_argument("max_steps must be >= 1");
   reset(0);
 }
 

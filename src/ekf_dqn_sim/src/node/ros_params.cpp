@@ -1,34 +1,119 @@
 #include "ekf_dqn_sim/ros_params.h"
 
+#include <xmlrpcpp/XmlRpcValue.h>
+
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace ekf_dqn_sim {
 namespace {
 
-template <typename T>
-void get(const ros::NodeHandle& nh, const std::string& name, T& value) {
-  // param() keeps the core's default when the parameter is absent, so the
-  // defaults live in one place (the config structs).
-  nh.param(name, value, value);
+const char* typeName(const XmlRpc::XmlRpcValue& v) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return "a bool";
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return "an int";
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return "a double";
+    case XmlRpc::XmlRpcValue::TypeString:
+      return "a string";
+    case XmlRpc::XmlRpcValue::TypeArray:
+      return "a list";
+    case XmlRpc::XmlRpcValue::TypeStruct:
+      return "a dictionary";
+    default:
+      return "an unsupported type";
+  }
+}
+
+// The raw value of a parameter that is set; false when it is absent, so the
+// core's default stays (the defaults live in one place, the config structs).
+bool raw(const ros::NodeHandle& nh, const std::string& name, XmlRpc::XmlRpcValue& v) {
+  return nh.hasParam(name) && nh.getParam(name, v);
+}
+
+[[noreturn]] void wrongType(const ros::NodeHandle& nh, const std::string& name,
+                            const std::string& expected, const XmlRpc::XmlRpcValue& v) {
+  std::ostringstream ss;
+  ss << "parameter " << nh.resolveName(name) << " must be " << expected << ", got " << typeName(v);
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeString) {
+    ss << " (\"" << static_cast<const std::string&>(v) << "\")";
+  } else if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+    std::ostringstream d;
+    d << static_cast<double>(XmlRpc::XmlRpcValue(v));
+    const std::string text = d.str();  // 5.0 shows as "5.0", not as the int-looking "5"
+    ss << " (" << text << (text.find_first_of(".eEn") == std::string::npos ? ".0" : "") << ")";
+  } else if (v.getType() != XmlRpc::XmlRpcValue::TypeArray &&
+             v.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+    ss << " (" << v << ")";
+  }
+  throw std::invalid_argument(ss.str());
+}
+
+// Strict getters: roscpp's param()/getParam() would silently keep the default
+// on a type mismatch, or round a double into an int.
+void get(const ros::NodeHandle& nh, const std::string& name, double& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!raw(nh, name, v)) return;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble)
+    value = static_cast<double>(v);
+  else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt)
+    value = static_cast<int>(v);
+  else
+    wrongType(nh, name, "a number (double)", v);
+}
+
+void get(const ros::NodeHandle& nh, const std::string& name, int& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!raw(nh, name, v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeInt) wrongType(nh, name, "an integer", v);
+  value = static_cast<int>(v);
 }
 
 void get(const ros::NodeHandle& nh, const std::string& name, uint32_t& value) {
-  int v = static_cast<int>(value);
-  nh.param(name, v, v);
-  if (v < 1) throw std::invalid_argument("parameter " + nh.resolveName(name) + " must be >= 1");
-  value = static_cast<uint32_t>(v);
+  XmlRpc::XmlRpcValue v;
+  if (!raw(nh, name, v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeInt) wrongType(nh, name, "an integer", v);
+  const int i = static_cast<int>(v);
+  // The range (>= 1) is validate()'s; a negative value must not wrap around first.
+  if (i < 0)
+    throw std::invalid_argument("parameter " + nh.resolveName(name) + " must be >= 1, got " +
+                                std::to_string(i));
+  value = static_cast<uint32_t>(i);
+}
+
+void get(const ros::NodeHandle& nh, const std::string& name, bool& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!raw(nh, name, v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean) wrongType(nh, name, "a bool", v);
+  value = static_cast<bool>(v);
+}
+
+void get(const ros::NodeHandle& nh, const std::string& name, std::string& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!raw(nh, name, v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeString) wrongType(nh, name, "a string", v);
+  value = static_cast<std::string>(v);
 }
 
 void positive(const ros::NodeHandle& nh, const std::string& name, double v) {
-  if (!(v > 0.0)) throw std::invalid_argument("parameter " + nh.resolveName(name) + " must be > 0");
+  if (!(std::isfinite(v) && v > 0.0)) {
+    std::ostringstream ss;
+    ss << "parameter " << nh.resolveName(name) << " must be > 0 (finite), got " << v;
+    throw std::invalid_argument(ss.str());
+  }
 }
 
 }  // namespace
 
 NodeOptions loadNodeOptions(const ros::NodeHandle& pnh) {
   NodeOptions o;
-  if (!pnh.getParam("world_file", o.world_file))
+  if (!pnh.hasParam("world_file"))
     throw std::invalid_argument("parameter " + pnh.resolveName("world_file") + " is required");
+  get(pnh, "world_file", o.world_file);
   std::string mode = "lockstep";
   get(pnh, "mode", mode);
   if (mode == "lockstep") {
@@ -52,15 +137,19 @@ NodeOptions loadNodeOptions(const ros::NodeHandle& pnh) {
   get(pnh, "map_frame", o.map_frame);
   get(pnh, "odom_frame", o.odom_frame);
   get(pnh, "base_frame", o.base_frame);
+  const std::pair<const char*, const std::string*> frames[] = {
+      {"map_frame", &o.map_frame}, {"odom_frame", &o.odom_frame}, {"base_frame", &o.base_frame}};
+  for (const auto& [name, frame] : frames) {
+    if (frame->empty())
+      throw std::invalid_argument("parameter " + pnh.resolveName(name) + " must not be empty");
+  }
   return o;
 }
 
 SimConfig loadSimConfig(const ros::NodeHandle& pnh) {
   SimConfig c;
   get(pnh, "control_period", c.control_period);
-  positive(pnh, "control_period", c.control_period);
   get(pnh, "substeps", c.substeps);
-  if (c.substeps < 1) throw std::invalid_argument("parameter substeps must be >= 1");
   get(pnh, "max_steps", c.max_steps);
   get(pnh, "start_sigma_xy", c.start_sigma_xy);
   get(pnh, "start_sigma_theta", c.start_sigma_theta);
@@ -73,8 +162,6 @@ SimConfig loadSimConfig(const ros::NodeHandle& pnh) {
   get(r, "height", c.robot.height);
   get(r, "mass", c.robot.mass);
   get(r, "max_wheel_speed", c.robot.max_wheel_speed);
-  positive(r, "wheel_radius", c.robot.wheel_radius);
-  positive(r, "wheel_separation", c.robot.wheel_separation);
 
   const ros::NodeHandle g(pnh, "gps");
   get(g, "enabled", c.gps.enabled);
@@ -131,8 +218,13 @@ SimConfig loadSimConfig(const ros::NodeHandle& pnh) {
   get(k, "max_depth", c.camera.max_depth);
   get(k, "depth_noise_scale", c.camera.depth_noise_scale);
   get(k, "hole_probability", c.camera.hole_probability);
-  if (c.camera.width < 1 || c.camera.height < 1)
-    throw std::invalid_argument("parameter camera/width and camera/height must be >= 1");
+
+  // Ranges are checked by the ROS-free core; report the resolved name.
+  try {
+    validate(c);
+  } catch (const ConfigError& e) {
+    throw std::invalid_argument("parameter " + pnh.resolveName(e.param()) + " " + e.reason());
+  }
   return c;
 }
 
