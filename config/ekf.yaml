@@ -1,5 +1,6 @@
 # ekf_node parameters (private namespace). Every key, its type, default and meaning:
-# src/ekf_dqn_estimation/README.md.
+# src/ekf_dqn_estimation/README.md. Types are strict (2.0 is not an integer, "1.0" is not a
+# number) and ranges checked: ekf_node exits with an error naming a bad parameter.
 
 mode: lockstep            # lockstep (sim, tests: one output per tick) | event (live / bag data)
 map_frame: map
@@ -19,6 +20,7 @@ prediction:
 event:
   publish_rate: 0.0       # Hz of sim/ROS time; 0 = publish after every measurement
   reorder_window: 0.05    # s of message time held to apply topics in stamp order; 0 = none
+  flush_timeout: 0.05     # wall s without any input before the window is applied anyway (end of a bag)
 
 lockstep:
   stall_warning: 5.0      # wall seconds without a complete tick before warning what is missing
@@ -65,9 +67,10 @@ imu:
   use_yaw: true           # fuse orientation yaw when orientation_covariance[0] != -1
   yaw_rate_sigma: 0.0     # rad/s; > 0 overrides
   yaw_sigma: 0.0          # rad; > 0 overrides
-  gate: 13.82
+  gate: 13.82             # yaw + yaw rate (2 dof, chi2 99.9 %)
+  rate_gate: 10.83        # yaw rate alone, no orientation (1 dof, chi2 99.9 %)
 wheel_odom:
   enabled: true
   v_sigma: 0.0            # m/s; > 0 overrides
   omega_sigma: 0.0        # rad/s; > 0 overrides
-  gate: 13.82
+  gate: 13.82             # chi2 2 dof, 99.9 %

@@ -3,7 +3,14 @@
 
 Publishes wheel odometry and IMU with the IMU topic lagging behind (within the reorder
 window), one message older than the window, one NaN, and checks the diagnostics counters
-and that ekf/odom comes out in stamp order, one per accepted measurement.
+and that ekf/odom comes out in stamp order, one per accepted measurement. Then messages
+with invalid quaternions (default-constructed) must be counted, not crash the node.
+
+Deterministic on a loaded machine: ROS 1 does not order messages across topics (and
+rospy writes each connection from its own thread), so the client publishes one step at a
+time and waits until the node's diagnostics (every 20 ms here) show it received that
+step. The stamp lag between the topics is then all the node ever sees, and the wall-clock
+flush (event/flush_timeout, 2 s here) can only fire once input has really stopped.
 """
 import sys
 import threading
@@ -13,7 +20,8 @@ import unittest
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import TwistStamped
+from ekf_dqn_msgs.srv import ResetFilter, ResetFilterRequest
+from geometry_msgs.msg import PoseWithCovarianceStamped, TwistStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu
 
@@ -32,14 +40,20 @@ class EventClient(unittest.TestCase):
         self.odom = []
         self.counters = {}
         self.window = rospy.get_param('/ekf_node/event/reorder_window')
+        self.flush_timeout = rospy.get_param('/ekf_node/event/flush_timeout')
+        self.assertLessEqual(rospy.get_param('/ekf_node/diagnostics_period'), 0.05)
+        self.assertGreaterEqual(self.flush_timeout, 1.0)
         self.odom_pub = rospy.Publisher('wheel_odom', Odometry, queue_size=1000)
         self.imu_pub = rospy.Publisher('imu/data', Imu, queue_size=1000)
         self.cmd_pub = rospy.Publisher('cmd_vel', TwistStamped, queue_size=1000)
-        rospy.Subscriber('ekf/odom', Odometry, self.on_odom, queue_size=1000)
-        rospy.Subscriber('diagnostics', DiagnosticArray, self.on_diag, queue_size=10)
-        self.wait_for(lambda: all(p.get_num_connections() > 0 for p in
-                                  (self.odom_pub, self.imu_pub, self.cmd_pub)) and self.counters,
-                      20.0, 'ekf_node')
+        self.init_pub = rospy.Publisher('initialpose', PoseWithCovarianceStamped,
+                                        queue_size=10)
+        self.odom_sub = rospy.Subscriber('ekf/odom', Odometry, self.on_odom, queue_size=1000)
+        rospy.Subscriber('diagnostics', DiagnosticArray, self.on_diag, queue_size=100)
+        pubs = (self.odom_pub, self.imu_pub, self.cmd_pub, self.init_pub)
+        self.wait_for(lambda: all(p.get_num_connections() > 0 for p in pubs) and
+                      self.odom_sub.get_num_connections() > 0 and self.counters,
+                      30.0, 'ekf_node connections')
 
     def on_odom(self, msg):
         with self.lock:
@@ -50,6 +64,16 @@ class EventClient(unittest.TestCase):
             for s in msg.status:
                 for kv in s.values:
                     self.counters[(s.name.replace('ekf_node: ', ''), kv.key)] = int(kv.value)
+
+    def count(self, name, key):
+        return self.counters.get((name, key), 0)
+
+    def wait_received(self, odom, imu, cmd=0):
+        """Until the node has taken in this many messages per topic (paces the client)."""
+        self.wait_for(lambda: self.count('wheel_odom', 'received') >= odom and
+                      self.count('imu', 'received') >= imu and
+                      self.count('cmd_vel', 'received') >= cmd, 30.0,
+                      'ekf_node to receive %d odom, %d imu, %d cmd_vel' % (odom, imu, cmd))
 
     def wait_for(self, condition, timeout, what):
         deadline = time.time() + timeout
@@ -83,26 +107,34 @@ class EventClient(unittest.TestCase):
         cmd.header.stamp = stamp(0)
         cmd.twist.linear.x = 0.3
         self.cmd_pub.publish(cmd)
+        self.wait_received(0, 0, 1)
+        imu_sent = 0
         for k in range(N):
             self.odom_pub.publish(self.wheel_odom(k))
             if k >= lag:
                 self.imu_pub.publish(self.imu(k - lag, float('nan') if k - lag == 7 else 0.0))
-            time.sleep(0.002)
+                imu_sent += 1
+            self.wait_received(k + 1, imu_sent)
         for k in range(N - lag, N):
             self.imu_pub.publish(self.imu(k))
-        time.sleep(0.3)
-        self.imu_pub.publish(self.imu(0))  # far older than the window: stale
+        self.wait_received(N, N)
+        # Far older than the window: stale whatever the flush timer has done by now.
+        self.imu_pub.publish(self.imu(0))
 
         def done():
-            return self.counters.get(('imu', 'received'), 0) == N + 1 and \
-                self.counters.get(('imu', 'rejected_stale'), 0) == 1 and \
-                self.counters.get(('wheel_odom', 'accepted'), 0) == N
-        self.wait_for(done, 10.0, 'all measurements applied')
-        c = self.counters
+            return self.count('imu', 'received') == N + 1 and \
+                self.count('imu', 'rejected_stale') == 1 and \
+                self.count('wheel_odom', 'accepted') == N and \
+                self.count('imu', 'accepted') + self.count('imu', 'rejected_invalid') == N
+        self.wait_for(done, self.flush_timeout + 20.0, 'all measurements applied')
+        c = dict(self.counters)
         self.assertEqual(c[('imu', 'accepted')], N - 1)
         self.assertEqual(c[('imu', 'rejected_invalid')], 1)
+        self.assertEqual(c[('imu', 'rejected_outlier')], 0)
+        self.assertEqual(c[('wheel_odom', 'rejected_stale')], 0)
         self.assertEqual(c[('cmd_vel', 'accepted')], 1)
-        time.sleep(0.2)
+        self.wait_for(lambda: len(self.odom) >= 2 * N - 1, 10.0, 'ekf/odom of every measurement')
+        time.sleep(0.2)  # anything extra the node would publish arrives meanwhile
         with self.lock:
             stamps = [o.header.stamp for o in self.odom]
         self.assertEqual(len(stamps), 2 * N - 1, 'one ekf/odom per accepted measurement')
@@ -110,6 +142,30 @@ class EventClient(unittest.TestCase):
         last = self.odom[-1]
         self.assertAlmostEqual(last.twist.twist.linear.x, 0.3, places=3)
         self.assertGreater(last.pose.pose.position.x, 0.0)
+
+        # Invalid quaternions (all-zero: default-constructed messages) are rejected and
+        # counted; the node must survive them and keep publishing.
+        self.odom_pub.publish(Odometry())      # stamp 0: pose invalid, twist stale
+        self.init_pub.publish(PoseWithCovarianceStamped())
+        bad_imu = self.imu(N + 5)
+        bad_imu.orientation.w = float('nan')
+        bad_imu.orientation_covariance[0] = 0.01  # claims an orientation
+        self.imu_pub.publish(bad_imu)
+        self.wait_for(lambda: self.count('wheel_odom', 'rejected_invalid') == 1 and
+                      self.count('initialpose', 'rejected_invalid') == 1 and
+                      self.count('imu', 'rejected_invalid') == 2, 20.0,
+                      'invalid quaternions counted')
+        rospy.wait_for_service('ekf/reset', 10.0)
+        req = ResetFilterRequest()
+        req.use_initial_pose = True  # orientation all zero
+        res = rospy.ServiceProxy('ekf/reset', ResetFilter)(req)
+        self.assertFalse(res.success)
+        self.assertIn('quaternion', res.message)
+        self.odom_pub.publish(self.wheel_odom(N + 10))
+        self.wait_for(lambda: any(o.header.stamp == stamp(N + 10) for o in self.odom),
+                      self.flush_timeout + 20.0, 'ekf/odom after the invalid messages')
+        self.assertEqual(self.count('filter', 'callback_errors'), 0)
+        self.assertEqual(self.count('filter', 'resets'), 0)
 
 
 if __name__ == '__main__':

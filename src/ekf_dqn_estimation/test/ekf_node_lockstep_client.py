@@ -4,7 +4,9 @@
 Acts as simulator and learner at once: for each tick it publishes the sensors, the
 manifest and the command of the previous tick in a shuffled order across topics, then
 waits for the EKF's tick. Two episodes carry the same data shifted in time, so a
-deterministic, order-independent EKF must produce identical values in both.
+deterministic, order-independent EKF must produce identical values in both. One
+wheel_odom of the second episode has an all-zero quaternion: its twist is still used
+(the estimates stay identical), its pose dropped and counted, that tick has no map -> odom.
 """
 import math
 import random
@@ -28,6 +30,7 @@ EPISODE_TICKS = 25
 NAN_GPS_TICK = 10
 OUTLIER_GPS_TICK = 14          # a 20 m jump: gated out, counted
 HELD_BACK_TICKS = (3, 16)   # ticks where one input is held back to prove the node waits
+BAD_POSE_TICK = 20          # episode 1: wheel_odom with an invalid (all-zero) quaternion
 V, W = 0.3, 0.2              # commanded twist after tick 0
 WGS84_A = 6378137.0
 WGS84_E2 = 6.69437999014e-3
@@ -160,7 +163,7 @@ class LockstepClient(unittest.TestCase):
 
     # ------------------------------------------------------------ the run
 
-    def play_episode(self, episode, t0_ns, rng):
+    def play_episode(self, episode, t0_ns, rng, bad_pose_tick=None):
         truth = Truth()
         for k in range(EPISODE_TICKS):
             t = stamp_of(t0_ns + k * PERIOD_NS)
@@ -168,7 +171,11 @@ class LockstepClient(unittest.TestCase):
             if k > 0:
                 truth.step(v, w, 0.1)
             self.pubs['clock'].publish(Clock(clock=t))
-            msgs = [('imu', self.imu(t, w)), ('odom', self.wheel_odom(t, v, w, truth))]
+            odom = self.wheel_odom(t, v, w, truth)
+            if k == bad_pose_tick:
+                odom.pose.pose.orientation.z = odom.pose.pose.orientation.w = 0.0
+                del self.odom_in[t]
+            msgs = [('imu', self.imu(t, w)), ('odom', odom)]
             names = ['imu/data', 'wheel_odom']
             if k % 2 == 0:
                 msgs.append(('gps', self.gps(t, truth, k)))
@@ -210,6 +217,7 @@ class LockstepClient(unittest.TestCase):
         """map -> odom, one per tick, composes with wheel_odom's pose into the EKF pose."""
         with self.lock:
             tf = list(self.tf)
+        odom = [o for o in odom if o.header.stamp in self.odom_in]  # none for a bad pose
         self.assertEqual([t.header.stamp for t in tf], [o.header.stamp for o in odom])
         for t, o in zip(tf, odom):
             self.assertEqual(t.child_frame_id, 'odom')
@@ -229,7 +237,7 @@ class LockstepClient(unittest.TestCase):
         t0 = 0  # the simulator starts at t = 0
         t1 = t0 + 2 * EPISODE_TICKS * PERIOD_NS  # sim time never goes back across resets
         truth = self.play_episode(0, t0, random.Random(1))
-        self.play_episode(1, t1, random.Random(2))
+        self.play_episode(1, t1, random.Random(2), BAD_POSE_TICK)
         time.sleep(0.5)  # anything extra the node would publish arrives meanwhile
 
         with self.lock:
@@ -254,6 +262,7 @@ class LockstepClient(unittest.TestCase):
         last = odom[EPISODE_TICKS - 1].pose.pose.position
         self.assertLess(math.hypot(last.x - truth.x, last.y - truth.y), 0.3)
         self.check_map_to_odom(odom)
+        self.assertEqual(len(self.tf), n - 1)
         # The prediction holds the command of the previous tick (zero at tick 0).
         self.assertEqual(pred[0].command.linear.x, 0.0)
         self.assertAlmostEqual(pred[1].command.linear.x, V)
@@ -269,7 +278,9 @@ class LockstepClient(unittest.TestCase):
         self.assertEqual(c[('ekf_node: gps', 'rejected_outlier')], 2)
         self.assertEqual(c[('ekf_node: gps', 'accepted')], 2 * (EPISODE_TICKS // 2 + 1) - 4)
         self.assertEqual(c[('ekf_node: imu', 'accepted')], n)
-        self.assertEqual(c[('ekf_node: wheel_odom', 'accepted')], n)
+        self.assertEqual(c[('ekf_node: wheel_odom', 'accepted')], n)  # twist of the bad pose too
+        self.assertEqual(c[('ekf_node: wheel_odom', 'rejected_invalid')], 1)
+        self.assertEqual(c[('ekf_node: filter', 'callback_errors')], 0)
         self.assertEqual(c[('ekf_node: initialpose', 'accepted')], 2)
         self.assertEqual(c[('ekf_node: filter', 'resets')], 2)
 

@@ -116,6 +116,58 @@ TEST(EkfCore, StaleStampIsRejected) {
   EXPECT_EQ(f.update(fix(kT0 + 2 * kTick, 1.0, 2.0)), Status::kAccepted);
 }
 
+TEST(EkfCore, NumericallyRejectedPredictionKeepsTheFilterTime) {
+  ekf::EkfCore f = startedFilter();
+  ekf::EkfCore reference = startedFilter();
+  const ekf::EkfCore before = f;
+  f.setCommand({std::numeric_limits<double>::infinity(), 0.0});
+  EXPECT_EQ(f.predictTo(kT0 + kTick), Status::kRejectedNumerical);
+  expectSameFilter(f, before);  // time included: the interval is not lost
+  // The next prediction covers the whole interval, as if the bad one never happened.
+  f.setCommand({0.3, 0.1});
+  reference.setCommand({0.3, 0.1});
+  EXPECT_EQ(f.predictTo(kT0 + kTick), Status::kAccepted);
+  EXPECT_EQ(reference.predictTo(kT0 + kTick), Status::kAccepted);
+  expectSameFilter(f, reference);
+  EXPECT_GT(f.state()(0), 1.0);
+}
+
+TEST(EkfCore, GyroAloneIsGatedWithTheOneDofThreshold) {
+  // After a reset the omega variance is initial_twist_sigma^2 = 0.25; with a gyro
+  // variance of 0.75, S = 1 and d^2 = innovation^2 = 12: inside the 2-dof gate (13.82),
+  // outside the 1-dof one (10.83) that a yaw-rate-only update must use.
+  const ekf::EkfConfig defaults;
+  EXPECT_DOUBLE_EQ(defaults.imu_rate_gate, 10.83);
+  ekf::ImuMeasurement m;
+  m.stamp = kT0;
+  m.yaw_rate = std::sqrt(12.0);
+  m.yaw_rate_variance = 0.75;
+  ekf::EkfCore f = startedFilter();
+  const ekf::EkfCore before = f;
+  EXPECT_EQ(f.update(m), Status::kRejectedOutlier);
+  expectSameFilter(f, before);
+  m.yaw_rate = std::sqrt(10.0);
+  EXPECT_EQ(f.update(m), Status::kAccepted);
+
+  // With yaw as well (2 dof) the 2-dof gate applies: d^2 = 12 + 0 passes.
+  ekf::EkfCore g = startedFilter();
+  m.yaw_rate = std::sqrt(12.0);
+  m.has_yaw = true;
+  m.yaw = 0.5;  // the filter's yaw: zero innovation
+  m.yaw_variance = 0.01;
+  EXPECT_EQ(g.update(m), Status::kAccepted);
+
+  ekf::EkfConfig c;
+  c.imu_rate_gate = 13.82;
+  ekf::EkfCore h(c);
+  mrpt::poses::CPosePDFGaussian pose;
+  pose.mean = mrpt::poses::CPose2D(1.0, 2.0, 0.5);
+  pose.cov.setDiagonal(std::vector<double>{0.01, 0.01, 0.001});
+  ASSERT_EQ(h.reset(kT0, pose), Status::kAccepted);
+  m.has_yaw = false;
+  EXPECT_EQ(h.update(m), Status::kAccepted);  // the gate is configurable
+}
+
 TEST(EkfCore, GatingRejectsOutliersAndKeepsTheEstimate) {
   ekf::EkfCore f = startedFilter();
   const ekf::EkfCore before = f;

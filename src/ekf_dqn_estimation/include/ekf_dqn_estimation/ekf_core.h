@@ -53,9 +53,10 @@ struct EkfConfig {
   CommandModel command;
   double min_variance = 1e-9;  // floor of every variance, in the state and in R
   // Squared Mahalanobis gates (chi-square quantiles of the measurement dimension).
-  double gps_gate = 13.82;   // 2 dof, 99.9 %
-  double imu_gate = 13.82;   // 1 or 2 dof
-  double odom_gate = 13.82;  // 2 dof
+  double gps_gate = 13.82;       // 2 dof, 99.9 %
+  double imu_gate = 13.82;       // yaw + yaw rate, 2 dof
+  double imu_rate_gate = 10.83;  // yaw rate alone (no orientation), 1 dof
+  double odom_gate = 13.82;      // 2 dof
   // After this many GPS fixes in a row fail the gate, the estimate is the one that is
   // wrong (a collision shoved the base, a bad initial pose): take the next fix as the
   // position, as after a reset. 0 = never.

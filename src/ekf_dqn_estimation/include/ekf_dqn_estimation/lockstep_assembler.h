@@ -23,7 +23,8 @@ const char* inputName(Input input);
 struct TickInputs {
   Stamp stamp = 0;
   bool has_manifest = false;
-  std::uint32_t episode_tick = 0;
+  std::uint32_t episode = 0;       // MissionStatus.episode
+  std::uint32_t episode_tick = 0;  // MissionStatus.tick
   std::array<bool, kInputCount> expected{};
   std::array<bool, kInputCount> received{};
   // Empty while received: the message came but could not be converted (counted there).
@@ -40,6 +41,16 @@ struct ReadyTick {
   bool command_assumed = false;  // no previous tick known: zero command assumed
   int skipped_ticks = 0;         // incomplete ticks dropped before the first release
   int orphans = 0;               // stamps that never got a manifest, dropped
+  // Incomplete ticks dropped because a later, complete tick 0 of an episode (a reset)
+  // superseded them: their missing input will never come (e.g. the learner died after
+  // its command reached the simulator but before it reached this node).
+  int superseded = 0;
+};
+
+enum class CommandAdd {
+  kAdded,
+  kStale,      // for a tick before the last released one
+  kDuplicate,  // a command for this stamp is already held: the first one is kept
 };
 
 class LockstepAssembler {
@@ -48,7 +59,8 @@ class LockstepAssembler {
 
   // nullptr when the stamp is not newer than the last released tick.
   TickInputs* slot(Stamp stamp);
-  bool addCommand(Stamp stamp, const Command& command);
+  // The first command of a stamp is kept, as the simulator does.
+  CommandAdd addCommand(Stamp stamp, const Command& command);
   // The next tick in stamp order once it is complete.
   std::optional<ReadyTick> popReady();
 
@@ -56,6 +68,8 @@ class LockstepAssembler {
   std::size_t pendingTicks() const { return ticks_.size(); }
   std::size_t skippedTotal() const { return skipped_total_; }
   std::size_t orphansTotal() const { return orphans_total_; }
+  std::size_t supersededTotal() const { return superseded_total_; }
+  std::size_t duplicateCommandsTotal() const { return duplicate_commands_total_; }
   // What the oldest pending tick still waits for, for stall warnings.
   std::string describeWaiting() const;
   void clear();
@@ -70,6 +84,8 @@ class LockstepAssembler {
   std::optional<Stamp> last_released_;
   std::size_t skipped_total_ = 0;
   std::size_t orphans_total_ = 0;
+  std::size_t superseded_total_ = 0;
+  std::size_t duplicate_commands_total_ = 0;
 };
 
 }  // namespace ekf_dqn_estimation

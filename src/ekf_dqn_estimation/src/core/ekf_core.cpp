@@ -163,11 +163,12 @@ Status EkfCore::predictTo(Stamp t) {
   StateVector x = state();
   StateMatrix P = covariance();
   propagateCovariance(x, P, stampToSeconds(t - stamp_));
-  stamp_ = t;
   if (!x.allFinite() || !P.allFinite()) {
+    // Neither the state nor the time moves: a later predict covers the whole interval.
     return Status::kRejectedNumerical;
   }
   store(x, P);
+  stamp_ = t;
   return Status::kAccepted;
 }
 
@@ -275,7 +276,7 @@ Status EkfCore::update(const ImuMeasurement& m) {
   if (!m.has_yaw) {
     Eigen::Matrix<double, 1, kStateDim> H = Eigen::Matrix<double, 1, kStateDim>::Zero();
     H(0, kOmega) = 1.0;
-    return correct<1>(Vec<1>(nu_rate), H, R1, config_.imu_gate);
+    return correct<1>(Vec<1>(nu_rate), H, R1, config_.imu_rate_gate);
   }
   Eigen::Matrix<double, 2, kStateDim> H = Eigen::Matrix<double, 2, kStateDim>::Zero();
   H(0, kYaw) = 1.0;

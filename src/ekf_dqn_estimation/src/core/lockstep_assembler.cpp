@@ -1,5 +1,6 @@
 #include "ekf_dqn_estimation/lockstep_assembler.h"
 
+#include <iterator>
 #include <sstream>
 
 namespace ekf_dqn_estimation {
@@ -34,15 +35,18 @@ TickInputs* LockstepAssembler::slot(Stamp stamp) {
   return it == ticks_.end() ? nullptr : &it->second;
 }
 
-bool LockstepAssembler::addCommand(Stamp stamp, const Command& command) {
+CommandAdd LockstepAssembler::addCommand(Stamp stamp, const Command& command) {
   if (last_released_ && stamp < *last_released_) {
-    return false;
+    return CommandAdd::kStale;
   }
-  commands_[stamp] = command;
+  if (!commands_.emplace(stamp, command).second) {
+    ++duplicate_commands_total_;
+    return CommandAdd::kDuplicate;
+  }
   while (commands_.size() > max_pending_) {
     commands_.erase(commands_.begin());
   }
-  return true;
+  return CommandAdd::kAdded;
 }
 
 bool LockstepAssembler::complete(const TickInputs& t) const {
@@ -67,6 +71,7 @@ bool LockstepAssembler::commandReady(const TickInputs& t) const {
 std::optional<ReadyTick> LockstepAssembler::popReady() {
   int skipped = 0;
   int orphans = 0;
+  int superseded = 0;
   while (!ticks_.empty()) {
     auto it = ticks_.begin();
     // mission/status is one FIFO topic published last in each tick, so once a later
@@ -89,6 +94,7 @@ std::optional<ReadyTick> LockstepAssembler::popReady() {
       r.inputs = std::move(it->second);
       r.skipped_ticks = skipped;
       r.orphans = orphans;
+      r.superseded = superseded;
       if (r.inputs.episode_tick != 0) {
         if (last_released_) {
           r.command = commands_.at(*last_released_);
@@ -103,9 +109,23 @@ std::optional<ReadyTick> LockstepAssembler::popReady() {
     }
     // Before the first release a tick may be incomplete only because this node
     // subscribed in the middle of it; once a later tick is complete, drop it. After that,
-    // never skip: every tick is published exactly once.
+    // never skip, with one exception: a complete tick 0 of an episode (the simulator
+    // was reset) supersedes every older incomplete tick, whose missing input will never
+    // come (e.g. a command that reached the simulator but not this node).
     if (last_released_) {
-      return std::nullopt;
+      auto restart = std::next(it);
+      while (restart != ticks_.end() &&
+             !(restart->second.episode_tick == 0 && complete(restart->second))) {
+        ++restart;
+      }
+      if (restart == ticks_.end()) {
+        return std::nullopt;
+      }
+      const auto dropped = static_cast<int>(std::distance(ticks_.begin(), restart));
+      ticks_.erase(ticks_.begin(), restart);
+      superseded += dropped;
+      superseded_total_ += static_cast<std::size_t>(dropped);
+      continue;
     }
     bool later_complete = false;
     for (auto jt = std::next(it); jt != ticks_.end(); ++jt) {

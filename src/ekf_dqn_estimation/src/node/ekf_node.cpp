@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <diagnostic_msgs/KeyValue.h>
+#include <xmlrpcpp/XmlRpcValue.h>
 
 namespace ekf_dqn_estimation {
 
@@ -16,12 +17,97 @@ namespace {
 const char* const kCounterNames[] = {"initialpose", "gps", "imu", "wheel_odom", "cmd_vel"};
 constexpr double kWarningPeriod = 5.0;  // wall s between warnings of one input
 
+// roscpp's getParam converts more than it should (a double to int by rounding), so the
+// XmlRpc type is checked here: int only from an int, double from a double or an int.
+template <class T>
+struct ParamType;
+template <>
+struct ParamType<bool> {
+  static constexpr const char* kName = "a bool";
+  static bool matches(XmlRpc::XmlRpcValue::Type t) { return t == XmlRpc::XmlRpcValue::TypeBoolean; }
+  static bool get(XmlRpc::XmlRpcValue& v) { return static_cast<bool>(v); }
+};
+template <>
+struct ParamType<int> {
+  static constexpr const char* kName = "an integer";
+  static bool matches(XmlRpc::XmlRpcValue::Type t) { return t == XmlRpc::XmlRpcValue::TypeInt; }
+  static int get(XmlRpc::XmlRpcValue& v) { return static_cast<int>(v); }
+};
+template <>
+struct ParamType<double> {
+  static constexpr const char* kName = "a number";
+  static bool matches(XmlRpc::XmlRpcValue::Type t) {
+    return t == XmlRpc::XmlRpcValue::TypeDouble || t == XmlRpc::XmlRpcValue::TypeInt;
+  }
+  static double get(XmlRpc::XmlRpcValue& v) {
+    return v.getType() == XmlRpc::XmlRpcValue::TypeInt ? static_cast<int>(v)
+                                                       : static_cast<double>(v);
+  }
+};
+template <>
+struct ParamType<std::string> {
+  static constexpr const char* kName = "a string";
+  static bool matches(XmlRpc::XmlRpcValue::Type t) { return t == XmlRpc::XmlRpcValue::TypeString; }
+  static std::string get(XmlRpc::XmlRpcValue& v) { return static_cast<std::string>(v); }
+};
+
+[[noreturn]] void badParameter(const ros::NodeHandle& nh, const std::string& name,
+                               const std::string& requirement) {
+  throw std::invalid_argument("ekf_node: parameter " + nh.resolveName(name) + " must be " +
+                              requirement);
+}
+
+// The parameter, or the fallback when it is not set; a parameter that is set with the
+// wrong type (e.g. 2.0 for an integer, a quoted number) is an error, never the default.
 template <class T>
 T param(const ros::NodeHandle& nh, const std::string& name, const T& fallback) {
-  T value;
-  nh.param<T>(name, value, fallback);
-  return value;
+  XmlRpc::XmlRpcValue value;
+  if (!nh.getParam(name, value)) {
+    return fallback;
+  }
+  if (!ParamType<T>::matches(value.getType())) {
+    badParameter(nh, name, ParamType<T>::kName);
+  }
+  return ParamType<T>::get(value);
 }
+
+std::string param(const ros::NodeHandle& nh, const std::string& name, const char* fallback) {
+  return param<std::string>(nh, name, fallback);
+}
+
+double nonNegative(const ros::NodeHandle& nh, const std::string& name, double fallback) {
+  const double v = param(nh, name, fallback);
+  if (!(std::isfinite(v) && v >= 0.0)) {
+    badParameter(nh, name, ">= 0, got " + std::to_string(v));
+  }
+  return v;
+}
+
+double positive(const ros::NodeHandle& nh, const std::string& name, double fallback) {
+  const double v = param(nh, name, fallback);
+  if (!(std::isfinite(v) && v > 0.0)) {
+    badParameter(nh, name, "> 0, got " + std::to_string(v));
+  }
+  return v;
+}
+
+double finite(const ros::NodeHandle& nh, const std::string& name, double fallback) {
+  const double v = param(nh, name, fallback);
+  if (!std::isfinite(v)) {
+    badParameter(nh, name, "finite");
+  }
+  return v;
+}
+
+int atLeast(const ros::NodeHandle& nh, const std::string& name, int fallback, int min) {
+  const int v = param(nh, name, fallback);
+  if (v < min) {
+    badParameter(nh, name, ">= " + std::to_string(min) + ", got " + std::to_string(v));
+  }
+  return v;
+}
+
+constexpr const char* kBadQuaternion = "orientation is not a finite unit quaternion";
 
 diagnostic_msgs::KeyValue keyValue(const std::string& key, std::uint64_t value) {
   diagnostic_msgs::KeyValue kv;
@@ -60,7 +146,7 @@ EkfNode::EkfNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   subscribe();
   // Diagnostics and stall warnings run on wall time: they never feed back into the
   // estimate, and in lockstep sim time stands still while the node waits.
-  const double diag_period = param(pnh_, "diagnostics_period", 1.0);
+  const double diag_period = positive(pnh_, "diagnostics_period", 1.0);
   diagnostics_timer_ =
       nh_.createWallTimer(ros::WallDuration(diag_period), &EkfNode::onDiagnosticsTimer, this);
   if (mode_ == Mode::kEvent && publish_rate_ > 0.0) {
@@ -75,59 +161,62 @@ EkfNode::EkfNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
 }
 
 void EkfNode::loadParameters() {
-  const std::string mode = param<std::string>(pnh_, "mode", "lockstep");
+  // Every value is checked here: a bad one throws std::invalid_argument naming the
+  // resolved parameter, and main() exits non-zero with it.
+  const std::string mode = param(pnh_, "mode", "lockstep");
   if (mode != "lockstep" && mode != "event") {
-    ROS_FATAL("ekf_node: mode must be 'lockstep' or 'event', got '%s'", mode.c_str());
-    throw std::invalid_argument("ekf_node: bad mode " + mode);
+    badParameter(pnh_, "mode", "'lockstep' or 'event', got '" + mode + "'");
   }
   mode_ = mode == "event" ? Mode::kEvent : Mode::kLockstep;
-  map_frame_ = param<std::string>(pnh_, "map_frame", "map");
-  odom_frame_ = param<std::string>(pnh_, "odom_frame", "odom");
-  base_frame_ = param<std::string>(pnh_, "base_frame", "base_link");
+  map_frame_ = param(pnh_, "map_frame", "map");
+  odom_frame_ = param(pnh_, "odom_frame", "odom");
+  base_frame_ = param(pnh_, "base_frame", "base_link");
   publish_tf_ = param(pnh_, "publish_tf", true);
-  horizon_ = std::max(1, param(pnh_, "prediction/horizon", 2));
-  period_ = param(pnh_, "prediction/period", 0.1);
-  publish_rate_ = param(pnh_, "event/publish_rate", 0.0);
-  reorder_window_ = std::max(0.0, param(pnh_, "event/reorder_window", 0.05));
+  horizon_ = atLeast(pnh_, "prediction/horizon", 2, 1);
+  period_ = positive(pnh_, "prediction/period", 0.1);
+  publish_rate_ = nonNegative(pnh_, "event/publish_rate", 0.0);
+  reorder_window_ = nonNegative(pnh_, "event/reorder_window", 0.05);
+  flush_timeout_ = nonNegative(pnh_, "event/flush_timeout", reorder_window_);
   reorder_ = ReorderBuffer(secondsToStamp(reorder_window_));
-  stall_warning_ = param(pnh_, "lockstep/stall_warning", 5.0);
-  queue_size_ = std::max(1, param(pnh_, "queue_size", 1000));
+  stall_warning_ = positive(pnh_, "lockstep/stall_warning", 5.0);
+  queue_size_ = atLeast(pnh_, "queue_size", 1000, 1);
 
-  datum_.latitude = param(pnh_, "datum/latitude", 0.0);
-  datum_.longitude = param(pnh_, "datum/longitude", 0.0);
-  datum_.altitude = param(pnh_, "datum/altitude", 0.0);
+  datum_.latitude = finite(pnh_, "datum/latitude", 0.0);
+  datum_.longitude = finite(pnh_, "datum/longitude", 0.0);
+  datum_.altitude = finite(pnh_, "datum/altitude", 0.0);
 
   EkfConfig c;
   ProcessNoise& q = c.process_noise;
-  q.x = param(pnh_, "process_noise/x", q.x);
-  q.y = param(pnh_, "process_noise/y", q.y);
-  q.yaw = param(pnh_, "process_noise/yaw", q.yaw);
-  q.v = param(pnh_, "process_noise/v", q.v);
-  q.omega = param(pnh_, "process_noise/omega", q.omega);
+  q.x = nonNegative(pnh_, "process_noise/x", q.x);
+  q.y = nonNegative(pnh_, "process_noise/y", q.y);
+  q.yaw = nonNegative(pnh_, "process_noise/yaw", q.yaw);
+  q.v = nonNegative(pnh_, "process_noise/v", q.v);
+  q.omega = nonNegative(pnh_, "process_noise/omega", q.omega);
   c.command.enabled = param(pnh_, "command/enabled", c.command.enabled);
-  c.command.time_constant = param(pnh_, "command/time_constant", c.command.time_constant);
-  c.command.v_sigma = param(pnh_, "command/v_sigma", c.command.v_sigma);
-  c.command.omega_sigma = param(pnh_, "command/omega_sigma", c.command.omega_sigma);
-  c.min_variance = param(pnh_, "min_variance", c.min_variance);
-  c.initial_pose << param(pnh_, "initial/x", 0.0), param(pnh_, "initial/y", 0.0),
-      param(pnh_, "initial/yaw", 0.0);
-  c.initial_sigma << param(pnh_, "initial/sigma_xy", 10.0), param(pnh_, "initial/sigma_xy", 10.0),
-      param(pnh_, "initial/sigma_yaw", 3.14159);
-  c.initial_twist_sigma << param(pnh_, "initial/sigma_v", 0.5),
-      param(pnh_, "initial/sigma_omega", 0.5);
-  c.gps_gate = param(pnh_, "gps/gate", c.gps_gate);
-  c.gps_reinit_after = param(pnh_, "gps/reinit_after", c.gps_reinit_after);
-  c.imu_gate = param(pnh_, "imu/gate", c.imu_gate);
-  c.odom_gate = param(pnh_, "wheel_odom/gate", c.odom_gate);
+  c.command.time_constant = nonNegative(pnh_, "command/time_constant", c.command.time_constant);
+  c.command.v_sigma = nonNegative(pnh_, "command/v_sigma", c.command.v_sigma);
+  c.command.omega_sigma = nonNegative(pnh_, "command/omega_sigma", c.command.omega_sigma);
+  c.min_variance = positive(pnh_, "min_variance", c.min_variance);
+  c.initial_pose << finite(pnh_, "initial/x", 0.0), finite(pnh_, "initial/y", 0.0),
+      finite(pnh_, "initial/yaw", 0.0);
+  const double sigma_xy = nonNegative(pnh_, "initial/sigma_xy", 10.0);
+  c.initial_sigma << sigma_xy, sigma_xy, nonNegative(pnh_, "initial/sigma_yaw", 3.14159);
+  c.initial_twist_sigma << nonNegative(pnh_, "initial/sigma_v", 0.5),
+      nonNegative(pnh_, "initial/sigma_omega", 0.5);
+  c.gps_gate = positive(pnh_, "gps/gate", c.gps_gate);
+  c.gps_reinit_after = atLeast(pnh_, "gps/reinit_after", c.gps_reinit_after, 0);
+  c.imu_gate = positive(pnh_, "imu/gate", c.imu_gate);
+  c.imu_rate_gate = positive(pnh_, "imu/rate_gate", c.imu_rate_gate);
+  c.odom_gate = positive(pnh_, "wheel_odom/gate", c.odom_gate);
   core_ = EkfCore(c);
 
-  overrides_.gps_sigma = param(pnh_, "gps/sigma", 0.0);
-  overrides_.gps_sigma_if_unknown = param(pnh_, "gps/sigma_if_unknown", 1.0);
-  overrides_.gyro_sigma = param(pnh_, "imu/yaw_rate_sigma", 0.0);
-  overrides_.yaw_sigma = param(pnh_, "imu/yaw_sigma", 0.0);
+  overrides_.gps_sigma = nonNegative(pnh_, "gps/sigma", 0.0);
+  overrides_.gps_sigma_if_unknown = nonNegative(pnh_, "gps/sigma_if_unknown", 1.0);
+  overrides_.gyro_sigma = nonNegative(pnh_, "imu/yaw_rate_sigma", 0.0);
+  overrides_.yaw_sigma = nonNegative(pnh_, "imu/yaw_sigma", 0.0);
   overrides_.use_imu_yaw = param(pnh_, "imu/use_yaw", true);
-  overrides_.odom_v_sigma = param(pnh_, "wheel_odom/v_sigma", 0.0);
-  overrides_.odom_omega_sigma = param(pnh_, "wheel_odom/omega_sigma", 0.0);
+  overrides_.odom_v_sigma = nonNegative(pnh_, "wheel_odom/v_sigma", 0.0);
+  overrides_.odom_omega_sigma = nonNegative(pnh_, "wheel_odom/omega_sigma", 0.0);
 
   enabled_[kInitialPose] = param(pnh_, "initialpose/enabled", true);
   enabled_[kGps] = param(pnh_, "gps/enabled", true);
@@ -135,40 +224,81 @@ void EkfNode::loadParameters() {
   enabled_[kOdom] = param(pnh_, "wheel_odom/enabled", true);
   // Names as the simulator writes them in MissionStatus.sensors (its own topic names,
   // before any remapping on this node).
-  manifest_names_[param<std::string>(pnh_, "manifest/initialpose", "initialpose")] = kInitialPose;
-  manifest_names_[param<std::string>(pnh_, "manifest/gps", "gps/fix")] = kGps;
-  manifest_names_[param<std::string>(pnh_, "manifest/imu", "imu/data")] = kImu;
-  manifest_names_[param<std::string>(pnh_, "manifest/wheel_odom", "wheel_odom")] = kOdom;
+  manifest_names_[param(pnh_, "manifest/initialpose", "initialpose")] = kInitialPose;
+  manifest_names_[param(pnh_, "manifest/gps", "gps/fix")] = kGps;
+  manifest_names_[param(pnh_, "manifest/imu", "imu/data")] = kImu;
+  manifest_names_[param(pnh_, "manifest/wheel_odom", "wheel_odom")] = kOdom;
+}
+
+template <class M>
+void EkfNode::subscribeGuarded(const std::string& topic, int counter,
+                               void (EkfNode::*callback)(const boost::shared_ptr<const M>&)) {
+  // Backstop: an exception from a callback (a message this code did not anticipate) is
+  // logged and counted instead of terminating the node.
+  const boost::function<void(const boost::shared_ptr<const M>&)> guarded =
+      [this, callback, counter, topic](const boost::shared_ptr<const M>& msg) {
+        try {
+          (this->*callback)(msg);
+        } catch (const std::exception& e) {
+          callbackFailed(counter, topic, e);
+        }
+      };
+  subs_.push_back(nh_.subscribe<M>(topic, static_cast<uint32_t>(queue_size_), guarded,
+                                   ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
 }
 
 void EkfNode::subscribe() {
-  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  const uint32_t q = static_cast<uint32_t>(queue_size_);
   if (enabled_[kGps]) {
-    subs_.push_back(nh_.subscribe("gps/fix", q, &EkfNode::onGps, this, hints));
+    subscribeGuarded<sensor_msgs::NavSatFix>("gps/fix", kGps, &EkfNode::onGps);
   }
   if (enabled_[kImu]) {
-    subs_.push_back(nh_.subscribe("imu/data", q, &EkfNode::onImu, this, hints));
+    subscribeGuarded<sensor_msgs::Imu>("imu/data", kImu, &EkfNode::onImu);
   }
   // wheel_odom is always subscribed: its pose is odom -> base_link for map -> odom.
-  subs_.push_back(nh_.subscribe("wheel_odom", q, &EkfNode::onOdom, this, hints));
-  subs_.push_back(nh_.subscribe("cmd_vel", q, &EkfNode::onCommand, this, hints));
+  subscribeGuarded<nav_msgs::Odometry>("wheel_odom", kOdom, &EkfNode::onOdom);
+  subscribeGuarded<geometry_msgs::TwistStamped>("cmd_vel", kCommandCounter, &EkfNode::onCommand);
   if (enabled_[kInitialPose]) {
-    subs_.push_back(nh_.subscribe("initialpose", q, &EkfNode::onInitialPose, this, hints));
+    subscribeGuarded<geometry_msgs::PoseWithCovarianceStamped>("initialpose", kInitialPose,
+                                                               &EkfNode::onInitialPose);
   }
   if (mode_ == Mode::kLockstep) {
-    subs_.push_back(nh_.subscribe("mission/status", q, &EkfNode::onStatus, this, hints));
+    subscribeGuarded<ekf_dqn_msgs::MissionStatus>("mission/status", -1, &EkfNode::onStatus);
+  }
+}
+
+void EkfNode::callbackFailed(int counter, const std::string& topic, const std::exception& e) {
+  ++callback_errors_;
+  if (counter >= 0) {
+    ++counters_[counter].invalid;
+  }
+  const ros::WallTime now = ros::WallTime::now();
+  if ((now - last_callback_error_).toSec() >= kWarningPeriod) {
+    last_callback_error_ = now;
+    ROS_ERROR_STREAM("ekf_node: message on " << topic
+                                             << " dropped, its callback threw: " << e.what() << " ("
+                                             << callback_errors_ << " callback errors so far)");
   }
 }
 
 void EkfNode::record(int counter, Status s) {
   counters_[counter].count(s);
+  if (!accepted(s)) {
+    warnThrottled(counter, toString(s));
+  }
+}
+
+void EkfNode::reject(int counter, const std::string& reason) {
+  ++counters_[counter].invalid;
+  warnThrottled(counter, "rejected: " + reason);
+}
+
+void EkfNode::warnThrottled(int counter, const std::string& text) {
   // Throttled per input (a call-site throttle would let one noisy sensor hide the others),
   // on wall time because sim time may stand still.
   const ros::WallTime now = ros::WallTime::now();
-  if (!accepted(s) && (now - last_warning_[counter]).toSec() >= kWarningPeriod) {
+  if ((now - last_warning_[counter]).toSec() >= kWarningPeriod) {
     last_warning_[counter] = now;
-    ROS_WARN_STREAM("ekf_node: " << kCounterNames[counter] << " " << toString(s) << " ("
+    ROS_WARN_STREAM("ekf_node: " << kCounterNames[counter] << " " << text << " ("
                                  << counters_[counter].received << " received so far)");
   }
 }
@@ -208,7 +338,7 @@ void EkfNode::drainEvents(bool flush) {
 
 void EkfNode::onFlushTimer(const ros::WallTimerEvent&) {
   // Input stopped (end of a bag, sensor outage): apply what the window still holds.
-  if (reorder_.size() > 0 && (ros::WallTime::now() - last_event_wall_).toSec() > reorder_window_) {
+  if (reorder_.size() > 0 && (ros::WallTime::now() - last_event_wall_).toSec() > flush_timeout_) {
     drainEvents(true);
   }
 }
@@ -275,9 +405,17 @@ void EkfNode::onImu(const sensor_msgs::ImuConstPtr& msg) {
 
 void EkfNode::onOdom(const nav_msgs::OdometryConstPtr& msg) {
   const OdomTwistMeasurement m = toMeasurement(*msg, overrides_);
-  const mrpt::math::TPose3D pose = toPose(msg->pose.pose);
+  // An invalid pose is dropped, the twist still used: map -> odom is skipped for that
+  // tick in lockstep, event mode keeps the last good pose.
+  const std::optional<mrpt::math::TPose3D> pose = toPose(msg->pose.pose);
+  const auto rejectPose = [&] {
+    if (!pose) {
+      reject(kOdom, std::string("pose ") + kBadQuaternion + ", pose dropped, twist kept");
+    }
+  };
   if (mode_ == Mode::kLockstep) {
     if (TickInputs* slot = lockstepSlot(kOdom, msg->header.stamp)) {
+      rejectPose();
       if (enabled_[kOdom]) {
         slot->odom = m;
       }
@@ -287,9 +425,12 @@ void EkfNode::onOdom(const nav_msgs::OdometryConstPtr& msg) {
     return;
   }
   if (enabled_[kOdom]) {
+    rejectPose();
     enqueue(TimedEvent{m.stamp, kOdom, m, pose});
-  } else {
+  } else if (pose) {
     odom_pose_ = pose;
+  } else {
+    rejectPose();
   }
 }
 
@@ -303,8 +444,19 @@ void EkfNode::onCommand(const geometry_msgs::TwistStampedConstPtr& msg) {
   }
   if (mode_ == Mode::kLockstep) {
     ++counters_[kCommandCounter].received;
-    record(kCommandCounter,
-           assembler_.addCommand(t, cmd) ? Status::kAccepted : Status::kRejectedStale);
+    switch (assembler_.addCommand(t, cmd)) {
+      case CommandAdd::kAdded:
+        record(kCommandCounter, Status::kAccepted);
+        break;
+      case CommandAdd::kStale:
+        record(kCommandCounter, Status::kRejectedStale);
+        break;
+      case CommandAdd::kDuplicate:
+        // The simulator applies the first command of a tick; so does the filter.
+        ++counters_[kCommandCounter].duplicate;
+        warnThrottled(kCommandCounter, "duplicate for its stamp ignored, the first one is kept");
+        break;
+    }
     processReadyTicks();
     return;
   }
@@ -319,6 +471,7 @@ void EkfNode::onStatus(const ekf_dqn_msgs::MissionStatusConstPtr& msg) {
     return;
   }
   slot->has_manifest = true;
+  slot->episode = msg->episode;
   slot->episode_tick = msg->tick;
   slot->expected.fill(false);
   for (const std::string& name : msg->sensors) {
@@ -332,17 +485,21 @@ void EkfNode::onStatus(const ekf_dqn_msgs::MissionStatusConstPtr& msg) {
 }
 
 void EkfNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStampedConstPtr& msg) {
-  const mrpt::poses::CPosePDFGaussian pose = toPosePdf(msg->pose);
+  const std::optional<mrpt::poses::CPosePDFGaussian> pose = toPosePdf(msg->pose);
   if (mode_ == Mode::kLockstep) {
     if (TickInputs* slot = lockstepSlot(kInitialPose, msg->header.stamp)) {
-      slot->initial_pose = pose;
+      slot->initial_pose = pose;  // empty: rejected (counted) when the tick is applied
       processReadyTicks();
     }
     return;
   }
   ++counters_[kInitialPose].received;
+  if (!pose) {
+    reject(kInitialPose, kBadQuaternion);
+    return;
+  }
   const Stamp t = std::max(toStamp(msg->header.stamp), core_.stamp());
-  const Status s = core_.reset(t, pose);
+  const Status s = core_.reset(t, *pose);
   record(kInitialPose, s);
   if (accepted(s)) {
     started_ = true;
@@ -352,6 +509,17 @@ void EkfNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStampedConstP
 
 bool EkfNode::onReset(ekf_dqn_msgs::ResetFilter::Request& req,
                       ekf_dqn_msgs::ResetFilter::Response& res) {
+  try {
+    resetFilter(req, res);
+  } catch (const std::exception& e) {
+    res.success = false;
+    res.message = std::string("reset failed: ") + e.what();
+  }
+  return true;
+}
+
+void EkfNode::resetFilter(const ekf_dqn_msgs::ResetFilter::Request& req,
+                          ekf_dqn_msgs::ResetFilter::Response& res) {
   // Applied at the filter's current time; in lockstep the episode's initialpose is the
   // deterministic way to reset, this service is for manual use.
   const Stamp t = std::max(toStamp(req.initial_pose.header.stamp), core_.stamp());
@@ -359,16 +527,18 @@ bool EkfNode::onReset(ekf_dqn_msgs::ResetFilter::Request& req,
     core_.reset(t);
     res.success = true;
     res.message = "reset; position from the next GPS fix";
-  } else {
-    const Status s = core_.reset(t, toPosePdf(req.initial_pose.pose));
+  } else if (const auto pose = toPosePdf(req.initial_pose.pose)) {
+    const Status s = core_.reset(t, *pose);
     res.success = accepted(s);
     res.message = res.success ? "reset to the given pose" : toString(s);
+  } else {
+    res.success = false;
+    res.message = std::string("rejected: initial_pose ") + kBadQuaternion;
   }
   if (res.success) {
     started_ = true;
     ++resets_;
   }
-  return true;
 }
 
 void EkfNode::onPublishTimer(const ros::TimerEvent&) {
@@ -400,6 +570,12 @@ void EkfNode::applyTick(const ReadyTick& tick) {
   if (tick.skipped_ticks > 0) {
     ROS_WARN("ekf_node: started mid-tick, %d incomplete tick(s) skipped", tick.skipped_ticks);
   }
+  if (tick.superseded > 0) {
+    ROS_WARN(
+        "ekf_node: %d incomplete tick(s) dropped, superseded by tick 0 of episode %u (their "
+        "missing input will not come)",
+        tick.superseded, in.episode);
+  }
   if (tick.command_assumed) {
     ROS_WARN("ekf_node: first tick seen is episode tick %u, assuming a zero command before it",
              in.episode_tick);
@@ -412,7 +588,7 @@ void EkfNode::applyTick(const ReadyTick& tick) {
       ++resets_;
     }
   } else if (in.received[kInitialPose]) {
-    record(kInitialPose, Status::kRejectedNonFinite);
+    reject(kInitialPose, kBadQuaternion);  // arrived, could not be converted
   }
   ensureStarted(in.stamp);
   core_.setCommand(tick.command);
@@ -431,17 +607,19 @@ void EkfNode::applyTick(const ReadyTick& tick) {
   if (in.odom_pose) {
     odom_pose_ = in.odom_pose;
   }
-  publishEstimate();
+  // A wheel_odom whose pose was invalid: no map -> odom for this tick rather than one
+  // built from another tick's odometry pose.
+  publishEstimate(!(in.received[kOdom] && !in.odom_pose));
 }
 
 // ---------------------------------------------------------------- output
 
-void EkfNode::publishEstimate() {
+void EkfNode::publishEstimate(bool with_tf) {
   last_published_ = core_.stamp();
   ++published_;
   odom_pub_.publish(toOdometry(core_, map_frame_, base_frame_));
   prediction_pub_.publish(toPrediction(core_, horizon_, period_, map_frame_, base_frame_));
-  if (publish_tf_ && odom_pose_) {
+  if (publish_tf_ && with_tf && odom_pose_) {
     tf_broadcaster_.sendTransform(mapToOdom(core_, *odom_pose_, map_frame_, odom_frame_));
   }
 }
@@ -460,6 +638,8 @@ void EkfNode::publishDiagnostics() {
   filter.values.push_back(keyValue("pending_ticks", assembler_.pendingTicks()));
   filter.values.push_back(keyValue("skipped_ticks", assembler_.skippedTotal()));
   filter.values.push_back(keyValue("orphan_stamps", assembler_.orphansTotal()));
+  filter.values.push_back(keyValue("superseded_ticks", assembler_.supersededTotal()));
+  filter.values.push_back(keyValue("callback_errors", callback_errors_));
   array.status.push_back(filter);
   for (int i = 0; i <= kCommandCounter; ++i) {
     const SensorCounters& c = counters_[i];
@@ -474,6 +654,9 @@ void EkfNode::publishDiagnostics() {
     s.values.push_back(keyValue("rejected_outlier", c.outlier));
     s.values.push_back(keyValue("rejected_invalid", c.invalid));
     s.values.push_back(keyValue("rejected_stale", c.stale));
+    if (i == kCommandCounter) {
+      s.values.push_back(keyValue("rejected_duplicate", c.duplicate));
+    }
     array.status.push_back(s);
   }
   diagnostics_pub_.publish(array);

@@ -32,6 +32,7 @@ struct SensorCounters {
   std::uint64_t outlier = 0;
   std::uint64_t invalid = 0;  // non-finite, bad covariance, no fix, numerical
   std::uint64_t stale = 0;
+  std::uint64_t duplicate = 0;  // cmd_vel only: a second command for one stamp
   void count(Status s);
 };
 
@@ -45,6 +46,10 @@ class EkfNode {
 
   void loadParameters();
   void subscribe();
+  template <class M>
+  void subscribeGuarded(const std::string& topic, int counter,
+                        void (EkfNode::*callback)(const boost::shared_ptr<const M>&));
+  void callbackFailed(int counter, const std::string& topic, const std::exception& e);
 
   void onGps(const sensor_msgs::NavSatFixConstPtr& msg);
   void onImu(const sensor_msgs::ImuConstPtr& msg);
@@ -53,6 +58,8 @@ class EkfNode {
   void onStatus(const ekf_dqn_msgs::MissionStatusConstPtr& msg);
   void onInitialPose(const geometry_msgs::PoseWithCovarianceStampedConstPtr& msg);
   bool onReset(ekf_dqn_msgs::ResetFilter::Request& req, ekf_dqn_msgs::ResetFilter::Response& res);
+  void resetFilter(const ekf_dqn_msgs::ResetFilter::Request& req,
+                   ekf_dqn_msgs::ResetFilter::Response& res);
   void onDiagnosticsTimer(const ros::WallTimerEvent& event);
   void onPublishTimer(const ros::TimerEvent& event);
 
@@ -68,7 +75,9 @@ class EkfNode {
   void ensureStarted(Stamp t);
 
   void record(int counter, Status s);
-  void publishEstimate();
+  void reject(int counter, const std::string& reason);  // counted invalid, warned
+  void warnThrottled(int counter, const std::string& text);
+  void publishEstimate(bool with_tf = true);
   void publishDiagnostics();
 
   Mode mode_ = Mode::kLockstep;
@@ -76,6 +85,7 @@ class EkfNode {
   LockstepAssembler assembler_;
   ReorderBuffer reorder_;
   double reorder_window_ = 0.05;
+  double flush_timeout_ = 0.05;  // wall s without input before the window is flushed
   ros::WallTime last_event_wall_;
   GeoDatum datum_;
   SensorOverrides overrides_;
@@ -94,6 +104,8 @@ class EkfNode {
   std::uint64_t published_ = 0;
   std::uint64_t manifests_ = 0;
   std::uint64_t resets_ = 0;
+  std::uint64_t callback_errors_ = 0;
+  ros::WallTime last_callback_error_;
   bool started_ = false;
   Stamp last_published_ = -1;
   std::optional<mrpt::math::TPose3D> odom_pose_;

@@ -22,6 +22,16 @@ mrpt::poses::CPosePDFGaussian posePdf(const StateVector& x, const StateMatrix& P
   return pdf;
 }
 
+geometry_msgs::Quaternion normalised(const geometry_msgs::Quaternion& q) {
+  const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  geometry_msgs::Quaternion out;
+  out.x = q.x / n;
+  out.y = q.y / n;
+  out.z = q.z / n;
+  out.w = q.w / n;
+  return out;
+}
+
 // The base is planar: z, roll, pitch and their rates are known to be ~0. A small
 // variance (not 0) keeps the 6x6 covariances positive definite for consumers.
 constexpr double kPlanarVariance = 1e-6;
@@ -77,8 +87,12 @@ ImuMeasurement toMeasurement(const sensor_msgs::Imu& msg, const SensorOverrides&
   // orientation_covariance[0] == -1 is REP-145's "no orientation estimate".
   m.has_yaw = o.use_imu_yaw && msg.orientation_covariance[0] != -1.0;
   if (m.has_yaw) {
-    double roll = 0.0, pitch = 0.0;
-    mrpt::ros1bridge::fromROS(msg.orientation).rpy(roll, pitch, m.yaw);
+    if (validQuaternion(msg.orientation)) {
+      double roll = 0.0, pitch = 0.0;
+      mrpt::ros1bridge::fromROS(normalised(msg.orientation)).rpy(roll, pitch, m.yaw);
+    } else {
+      m.yaw = std::numeric_limits<double>::quiet_NaN();  // the core rejects it (non-finite)
+    }
     m.yaw_variance = variance(msg.orientation_covariance[8], o.yaw_sigma);
   }
   return m;
@@ -100,12 +114,31 @@ Command toCommand(const geometry_msgs::TwistStamped& msg) {
   return Command{msg.twist.linear.x, msg.twist.angular.z};
 }
 
-mrpt::math::TPose3D toPose(const geometry_msgs::Pose& msg) {
-  return mrpt::ros1bridge::fromROS(msg).asTPose();
+bool validQuaternion(const geometry_msgs::Quaternion& q) {
+  if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) {
+    return false;
+  }
+  const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  return std::abs(n - 1.0) < kQuaternionTolerance;
 }
 
-mrpt::poses::CPosePDFGaussian toPosePdf(const geometry_msgs::PoseWithCovariance& msg) {
-  return mrpt::poses::CPosePDFGaussian(mrpt::ros1bridge::fromROS(msg));
+std::optional<mrpt::math::TPose3D> toPose(const geometry_msgs::Pose& msg) {
+  if (!validQuaternion(msg.orientation)) {
+    return std::nullopt;
+  }
+  geometry_msgs::Pose p = msg;
+  p.orientation = normalised(msg.orientation);
+  return mrpt::ros1bridge::fromROS(p).asTPose();
+}
+
+std::optional<mrpt::poses::CPosePDFGaussian> toPosePdf(
+    const geometry_msgs::PoseWithCovariance& msg) {
+  if (!validQuaternion(msg.pose.orientation)) {
+    return std::nullopt;
+  }
+  geometry_msgs::PoseWithCovariance p = msg;
+  p.pose.orientation = normalised(msg.pose.orientation);
+  return mrpt::poses::CPosePDFGaussian(mrpt::ros1bridge::fromROS(p));
 }
 
 geometry_msgs::PoseWithCovariance toPoseMsg(const StateVector& x, const StateMatrix& P) {

@@ -39,9 +39,15 @@ std::optional<GpsMeasurement> toMeasurement(const sensor_msgs::NavSatFix& msg,
 ImuMeasurement toMeasurement(const sensor_msgs::Imu& msg, const SensorOverrides& o);
 OdomTwistMeasurement toMeasurement(const nav_msgs::Odometry& msg, const SensorOverrides& o);
 Command toCommand(const geometry_msgs::TwistStamped& msg);
-mrpt::math::TPose3D toPose(const geometry_msgs::Pose& msg);
-// The planar part (x, y, yaw) of a pose with covariance.
-mrpt::poses::CPosePDFGaussian toPosePdf(const geometry_msgs::PoseWithCovariance& msg);
+// A finite quaternion of unit length within kQuaternionTolerance (MRPT throws on others).
+constexpr double kQuaternionTolerance = 1e-3;
+bool validQuaternion(const geometry_msgs::Quaternion& q);
+// nullopt when the orientation is not a valid quaternion (e.g. a default-constructed
+// message); the quaternion is normalised before it reaches MRPT.
+std::optional<mrpt::math::TPose3D> toPose(const geometry_msgs::Pose& msg);
+// The planar part (x, y, yaw) of a pose with covariance; nullopt as toPose.
+std::optional<mrpt::poses::CPosePDFGaussian> toPosePdf(
+    const geometry_msgs::PoseWithCovariance& msg);
 
 geometry_msgs::PoseWithCovariance toPoseMsg(const StateVector& x, const StateMatrix& P);
 geometry_msgs::TwistWithCovariance toTwistMsg(const StateVector& x, const StateMatrix& P);
