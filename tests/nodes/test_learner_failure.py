@@ -107,12 +107,15 @@ class LearnerFailure(unittest.TestCase):
         # Resumable: with a fresh EKF the run continues from the checkpoint's episode.
         self.procs['ekf'] = stack_process.start_ekf('ekf', self.config_dir, self.log('ekf2'))
         self.learner = self.start('learner_resume', resume=True)
-        self.wait_for_rows(self.learner, self.episodes_done + 1)
+        self.wait_for_rows(self.learner, self.episodes_done + 2)
         self.learner.send_signal(signal.SIGINT)
         code, out = finish(self.learner, 30.0)
         self.assertEqual(code, 130, out[-3000:])
+        # The stop trims a row that its checkpoint does not hold yet, so at least one of
+        # the two new rows stays, and the CSV numbers its episodes without gap or repeat.
         episodes = [int(r['episode']) for r in read_rows(self.csv)]
-        self.assertEqual(episodes[:self.episodes_done + 1], list(range(self.episodes_done + 1)))
+        self.assertEqual(episodes, list(range(len(episodes))))
+        self.assertGreaterEqual(len(episodes), self.episodes_done + 1)
 
     def test_b_simulator_dies(self):
         self.kill_and_check('simulator', ['waiting for mission/status', 'sim/reset'])

@@ -172,7 +172,7 @@ class LockstepEnv(MissionEnv):
         cmd.twist.linear.x = v
         cmd.twist.angular.z = omega
         self._cmd.publish(cmd)
-        tick = self._wait_tick(self._stamp_ns, 'the tick after %d ns' % self._stamp_ns)
+        tick = self._wait_tick(self._stamp_ns, 'tick after %d ns' % self._stamp_ns)
         status = tick.status
         if status.episode != self._episode or status.tick != self._tick + 1:
             # Someone else reset or drove the simulator: the transition would be a lie.
