@@ -63,14 +63,14 @@ catkin_install_python(PROGRAMS bench/node_throughput.py test/ekf_node_event_clie
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_ekf_core
-    test/main.cpp
     test/test_ekf_core.cpp
     test/test_geo_datum.cpp
     test/test_lockstep_assembler.cpp
     test/test_motion_model.cpp
     test/test_trajectories.cpp
   )
-  target_link_libraries(test_ekf_core ekf_core)
+  # catkin_add_gtest links gtest without a main; googletest's own main is enough.
+  target_link_libraries(test_ekf_core ekf_core GTest::gtest_main)
   add_rostest(test/ekf_node_event.test DEPENDENCIES ekf_node)
   add_rostest(test/ekf_node_lockstep.test DEPENDENCIES ekf_node)
   add_rostest(test/ekf_node_params.test DEPENDENCIES ekf_node)

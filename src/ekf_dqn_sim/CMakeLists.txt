@@ -87,11 +87,11 @@ if(CATKIN_ENABLE_TESTING)
     test/test_world_file.cpp
     test/test_solvability.cpp
     test/test_validate.cpp
-    test/test_main.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_compile_definitions(test_sim_core PRIVATE
     EKF_DQN_WORLDS_DIR="${EKF_DQN_REPO_DIR}/config/worlds")
-  target_link_libraries(test_sim_core sim_core)
+  # catkin_add_gtest links gtest without a main; googletest's own main is enough.
+  target_link_libraries(test_sim_core sim_core GTest::gtest_main)
 
   find_package(rostest REQUIRED)
   add_rostest(test/lockstep.test DEPENDENCIES simulator_node)
