@@ -12,7 +12,6 @@ it finishes track.yaml in 400 ticks without a collision.
 """
 import collections
 import math
-import threading
 import time
 
 import rospy
@@ -21,14 +20,14 @@ from geometry_msgs.msg import PoseWithCovarianceStamped, TwistStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, NavSatFix, PointCloud2
 
-from ekf_dqn_learning.tick_sync import STATUS_TOPIC, TickAssembler
+from ekf_dqn_learning.actions import ActionSet
+from ekf_dqn_learning.tick_sync import STATUS_TOPIC, SharedTickAssembler
+from ekf_dqn_learning_ros.conversions import stamp_ns, yaw_of
 from ekf_dqn_msgs.msg import MissionStatus, StatePrediction
 from ekf_dqn_msgs.srv import ResetEpisode
 
-WHEEL_RADIUS = 0.0975
-WHEEL_SEPARATION = 0.331
-# (w_l, w_r) rad/s: forward, turn right, turn left (paper Section 4.1).
-PAPER_ACTIONS = ((3.0, 3.0), (1.5, 1.0), (1.0, 1.5))
+# (w_l, w_r) rad/s: forward, turn right, turn left (paper Section 4.1), on the P3-DX drive.
+PAPER_ACTIONS = ActionSet(((3.0, 3.0), (1.5, 1.0), (1.0, 1.5)))
 
 SIM_TOPICS = collections.OrderedDict([
     ('gps/fix', NavSatFix), ('imu/data', Imu), ('wheel_odom', Odometry),
@@ -42,22 +41,8 @@ class LockstepError(AssertionError):
     """The stack did not answer the lockstep protocol in time."""
 
 
-def stamp_ns(stamp):
-    return stamp.secs * 10**9 + stamp.nsecs
-
-
 def ros_time(ns):
     return rospy.Time(ns // 10**9, ns % 10**9)
-
-
-def wheels_to_twist(w_left, w_right):
-    """(v, omega) of the differential drive for wheel angular speeds (rad/s)."""
-    return (WHEEL_RADIUS * (w_left + w_right) / 2.0,
-            WHEEL_RADIUS * (w_right - w_left) / WHEEL_SEPARATION)
-
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
 def wrap(angle):
@@ -78,7 +63,7 @@ def scripted_route(targets, deadband=0.1):
         bearing = wrap(math.atan2(goal[1] - pose.position.y, goal[0] - pose.position.x)
                        - yaw_of(pose.orientation))
         action = 2 if bearing > deadband else 1 if bearing < -deadband else 0
-        return wheels_to_twist(*PAPER_ACTIONS[action])
+        return PAPER_ACTIONS.twist(action)
     return control
 
 
@@ -89,8 +74,7 @@ class LockstepDriver:
         self.with_ekf = with_ekf
         self.tick_timeout = tick_timeout
         required = list(EKF_TOPICS) if with_ekf else []
-        self._assembler = TickAssembler(SIM_TOPICS, required)
-        self._cond = threading.Condition()
+        self._assembler = SharedTickAssembler(SIM_TOPICS, required)
         self.ekf_odom_stamps = collections.Counter()  # every ekf/odom received, by stamp
         self.commands = []                            # every TwistStamped we published
         self._stamp = None
@@ -108,16 +92,13 @@ class LockstepDriver:
 
     def _store(self, msg, topic):
         stamp = stamp_ns(msg.header.stamp)
-        with self._cond:
-            if topic == 'ekf/odom':
-                self.ekf_odom_stamps[stamp] += 1
-            self._assembler.add(topic, stamp, msg)
-            self._cond.notify_all()
+        if topic == 'ekf/odom':
+            # Only this subscriber's thread writes the counter.
+            self.ekf_odom_stamps[stamp] += 1
+        self._assembler.add(topic, stamp, msg)
 
     def _on_status(self, msg):
-        with self._cond:
-            self._assembler.add_status(stamp_ns(msg.header.stamp), msg, msg.sensors)
-            self._cond.notify_all()
+        self._assembler.add_status(stamp_ns(msg.header.stamp), msg, msg.sensors)
 
     def connect(self, timeout=30.0):
         """Waits for sim/reset and for every topic we need to be connected."""
@@ -169,20 +150,13 @@ class LockstepDriver:
         return ticks
 
     def _wait_tick(self, after_ns, what):
-        deadline = time.monotonic() + self.tick_timeout
-        with self._cond:
-            while True:
-                tick = self._assembler.take(after_ns)
-                if tick is not None:
-                    self._stamp = tick.stamp_ns
-                    return tick
-                remaining = deadline - time.monotonic()
-                if remaining <= 0 or rospy.is_shutdown():
-                    pending = [s for s in self._assembler.pending_stamps() if s > after_ns]
-                    missing = self._assembler.missing(pending[0]) if pending else {STATUS_TOPIC}
-                    raise LockstepError('no complete %s within %.1f s (missing %s)'
-                                        % (what, self.tick_timeout, ', '.join(sorted(missing))))
-                self._cond.wait(min(remaining, 0.5))
+        tick = self._assembler.wait_take(after_ns, self.tick_timeout, rospy.is_shutdown)
+        if tick is None:
+            raise LockstepError('no complete %s within %.1f s (missing %s)'
+                                % (what, self.tick_timeout,
+                                   ', '.join(sorted(self._assembler.missing_after(after_ns)))))
+        self._stamp = tick.stamp_ns
+        return tick
 
     def close(self):
         for sub in self._subs:

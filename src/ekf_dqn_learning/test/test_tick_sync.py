@@ -1,7 +1,8 @@
 """The lockstep tick assembler: complete ticks only, in stamp order, any arrival order."""
 import itertools
+import threading
 
-from ekf_dqn_learning.tick_sync import STATUS_TOPIC, TickAssembler
+from ekf_dqn_learning.tick_sync import STATUS_TOPIC, SharedTickAssembler, TickAssembler
 
 MANIFEST = ('gps/fix', 'imu/data', 'wheel_odom')
 
@@ -73,3 +74,22 @@ def test_take_after_skips_earlier_ticks():
     feed(asm, 20, MANIFEST + (STATUS_TOPIC,))
     assert asm.take(after_ns=10).stamp_ns == 20
     assert asm.pending_stamps() == []
+
+
+def test_wait_take_wakes_when_another_thread_completes_the_tick():
+    asm = SharedTickAssembler(MANIFEST)
+    feed(asm, 10, [STATUS_TOPIC, 'gps/fix'])
+    late = threading.Timer(0.05, feed, (asm, 10, ['imu/data', 'wheel_odom']))
+    late.start()
+    tick = asm.wait_take(None, timeout=10.0)
+    late.join()
+    assert tick is not None and tick.stamp_ns == 10
+
+
+def test_wait_take_times_out_or_gives_up_and_says_what_is_missing():
+    asm = SharedTickAssembler(MANIFEST, ['ekf/prediction'])
+    feed(asm, 10, MANIFEST + (STATUS_TOPIC,))
+    assert asm.wait_take(None, timeout=0.05) is None
+    assert asm.wait_take(None, timeout=60.0, give_up=lambda: True) is None
+    assert asm.missing_after(None) == {'ekf/prediction'}
+    assert asm.missing_after(10) == {STATUS_TOPIC}

@@ -8,8 +8,10 @@ needs from other nodes (the EKF's prediction, for EKF-DQN). Stamps are integer
 nanoseconds, compared exactly; the simulator computes them from integer tick counts.
 """
 
+import threading
+import time
 from dataclasses import dataclass, field
-from typing import Any, Dict, Iterable, Optional
+from typing import Any, Callable, Dict, Iterable, Optional
 
 STATUS_TOPIC = 'mission/status'
 
@@ -86,3 +88,43 @@ class TickAssembler:
     def pending_stamps(self):
         """Stamps with buffered messages, oldest first."""
         return sorted(self._pending)
+
+
+class SharedTickAssembler(TickAssembler):
+    """A TickAssembler filled by message callbacks on other threads and drained by one
+    consumer that blocks until the tick it needs is complete."""
+
+    def __init__(self, used_topics: Iterable[str], required_topics: Iterable[str] = ()):
+        super().__init__(used_topics, required_topics)
+        # Re-entrant: add_status() calls add().
+        self._cond = threading.Condition(threading.RLock())
+
+    def add(self, topic: str, stamp_ns: int, msg: Any) -> None:
+        with self._cond:
+            super().add(topic, stamp_ns, msg)
+            self._cond.notify_all()
+
+    def add_status(self, stamp_ns: int, status: Any, manifest: Iterable[str]) -> None:
+        with self._cond:
+            super().add_status(stamp_ns, status, manifest)
+
+    def wait_take(self, after_ns: Optional[int], timeout: float,
+                  give_up: Callable[[], bool] = lambda: False) -> Optional[Tick]:
+        """take(after_ns), waiting up to `timeout` wall seconds; None on time-out or when
+        `give_up()` turns true (checked at least twice a second)."""
+        deadline = time.monotonic() + timeout
+        with self._cond:
+            while True:
+                tick = self.take(after_ns)
+                if tick is not None:
+                    return tick
+                remaining = deadline - time.monotonic()
+                if remaining <= 0 or give_up():
+                    return None
+                self._cond.wait(min(remaining, 0.5))
+
+    def missing_after(self, after_ns: Optional[int]) -> set:
+        """What the first tick stamped after `after_ns` still waits for."""
+        with self._cond:
+            pending = [s for s in self.pending_stamps() if after_ns is None or s > after_ns]
+            return self.missing(pending[0]) if pending else {STATUS_TOPIC}

@@ -7,7 +7,6 @@ If no complete tick arrives within `step_timeout` wall seconds, the environment 
 SimulatorLost naming what it still waits for, instead of hanging.
 """
 
-import threading
 import time
 
 import rosgraph
@@ -19,7 +18,7 @@ from sensor_msgs.msg import Imu, NavSatFix, PointCloud2
 from ekf_dqn_learning.env import MissionEnv
 from ekf_dqn_learning.errors import ObservationError
 from ekf_dqn_learning.geodesy import EnuFrame
-from ekf_dqn_learning.tick_sync import STATUS_TOPIC, TickAssembler
+from ekf_dqn_learning.tick_sync import STATUS_TOPIC, SharedTickAssembler
 from ekf_dqn_msgs.msg import MissionStatus, StatePrediction
 from ekf_dqn_msgs.srv import ResetEpisode
 
@@ -48,8 +47,7 @@ class LockstepEnv(MissionEnv):
         self.need_prediction = need_prediction
         required = [PREDICTION] if need_prediction else []
         used = [GPS, IMU, ODOM, START] + ([SONAR] if need_sonar else [])
-        self._assembler = TickAssembler(used, required)
-        self._cond = threading.Condition()
+        self._assembler = SharedTickAssembler(used, required)
         self._stamp_ns = None
         self._episode = None
         self._tick = None
@@ -74,15 +72,11 @@ class LockstepEnv(MissionEnv):
 
     def _subscribe(self, topic, msg_type):
         def store(msg):
-            with self._cond:
-                self._assembler.add(topic, conversions.stamp_ns(msg.header.stamp), msg)
-                self._cond.notify_all()
+            self._assembler.add(topic, conversions.stamp_ns(msg.header.stamp), msg)
         return rospy.Subscriber(topic, msg_type, store, queue_size=100, tcp_nodelay=True)
 
     def _on_status(self, msg):
-        with self._cond:
-            self._assembler.add_status(conversions.stamp_ns(msg.header.stamp), msg, msg.sensors)
-            self._cond.notify_all()
+        self._assembler.add_status(conversions.stamp_ns(msg.header.stamp), msg, msg.sensors)
 
     # ------------------------------------------------------------------ protocol
 
@@ -193,24 +187,13 @@ class LockstepEnv(MissionEnv):
         return resp
 
     def _wait_tick(self, after_ns, what):
-        deadline = time.monotonic() + self.step_timeout
-        with self._cond:
-            while True:
-                tick = self._assembler.take(after_ns)
-                if tick is not None:
-                    return tick
-                remaining = deadline - time.monotonic()
-                if remaining <= 0 or rospy.is_shutdown():
-                    raise SimulatorLost('no complete %s within %.1f s (waiting for %s): did '
-                                        'simulator_node or ekf_node die?'
-                                        % (what, self.step_timeout, self._waiting_for()))
-                self._cond.wait(min(remaining, 0.5))
-
-    def _waiting_for(self):
-        pending = self._assembler.pending_stamps()
-        if not pending:
-            return STATUS_TOPIC
-        return ', '.join(sorted(self._assembler.missing(pending[0])))
+        tick = self._assembler.wait_take(after_ns, self.step_timeout, rospy.is_shutdown)
+        if tick is None:
+            raise SimulatorLost('no complete %s within %.1f s (waiting for %s): did '
+                                'simulator_node or ekf_node die?'
+                                % (what, self.step_timeout,
+                                   ', '.join(sorted(self._assembler.missing_after(after_ns)))))
+        return tick
 
     def _observe(self, tick):
         """Tick k's Observation; a sensor absent from tick k (slower rate, dropout) holds
