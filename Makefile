@@ -7,14 +7,15 @@ WS := catkin_ws
 CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
 	-DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror"
 JOBS ?= 2
-# make run ALGO=dqn SEED=3 EPISODES=50 RUN=name RECORD=1 (empty = the defaults of run.sh)
+# make run ALGO=dqn SEED=3 EPISODES=50 RUN=name RECORD=1 TASK=paper (empty = run.sh's defaults)
 ALGO ?=
+TASK ?=
 SEED ?=
 EPISODES ?=
 RUN ?=
 RECORD ?=
 
-.PHONY: deps build test run bench lint clean
+.PHONY: deps build test run study reproduce bench lint clean
 
 deps:
 	scripts/install_deps.sh
@@ -26,7 +27,16 @@ test: build
 	scripts/run_tests.sh
 
 run: build
-	ALGO=$(ALGO) SEED=$(SEED) EPISODES=$(EPISODES) RUN=$(RUN) RECORD=$(RECORD) scripts/run.sh
+	ALGO=$(ALGO) TASK=$(TASK) SEED=$(SEED) EPISODES=$(EPISODES) RUN=$(RUN) RECORD=$(RECORD) scripts/run.sh
+
+# The learning study (docs/results/learning_study.md) and the paper's Table 2 experiment
+# (docs/results/reproduce.md): every run through the whole stack, N at a time, resumable.
+N ?= $(shell nproc)
+study: build
+	scripts/sweep.sh config/experiments/study.yaml $(N) study_report.py
+
+reproduce: build
+	scripts/sweep.sh config/experiments/reproduce.yaml $(N) reproduce_report.py
 
 bench: build
 	scripts/bench.sh

@@ -3,6 +3,7 @@
 # EKF + learner, lockstep, headless) and prints where the results are.
 #   make run                      EKF-DQN(p=1), 150 episodes, seed 0
 #   make run ALGO=dqn SEED=3 EPISODES=50 RUN=my_run RECORD=1
+#   make run ALGO=paper/ekf_dqn_p1      the paper's literal configuration (its task: paper)
 # An interrupted run (Ctrl-C) of the same name is resumed; a finished one is kept.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,14 +15,20 @@ source catkin_ws/devel/setup.bash
 set -u
 
 algo="${ALGO:-ekf_dqn_p1}"
+# The paper's configurations run on the paper's 0.1 s tick, every other one on the default.
+default_task=default
+[[ $algo == paper/* ]] && default_task=paper
+task="${TASK:-$default_task}"
 seed="${SEED:-0}"
 episodes="${EPISODES:-0}"
-run="${RUN:-${algo}_seed${seed}}"
+run="${RUN:-${algo//\//_}_seed${seed}}"
 record="${RECORD:-0}"
 folder="runs/$run"
 
 [ -f "config/learner/$algo.yaml" ] ||
-  { echo "make run: no config/learner/$algo.yaml (ALGO is one of: $(cd config/learner && ls -- *.yaml | sed 's/\.yaml//' | tr '\n' ' '))" >&2; exit 2; }
+  { echo "make run: no config/learner/$algo.yaml (ALGO is one of: $(cd config/learner && ls -- *.yaml paper/*.yaml | sed 's/\.yaml//' | tr '\n' ' '))" >&2; exit 2; }
+[ -d "config/tasks/$task" ] ||
+  { echo "make run: no config/tasks/$task/ (TASK is one of: $(ls config/tasks | tr '\n' ' '))" >&2; exit 2; }
 
 resume=false
 status=none
@@ -40,7 +47,7 @@ fi
 mkdir -p "$folder"
 
 code=0
-roslaunch launch/navigation.launch algo:="$algo" seed:="$seed" episodes:="$episodes" \
+roslaunch launch/navigation.launch algo:="$algo" task:="$task" seed:="$seed" episodes:="$episodes" \
   run_name:="$run" resume:="$resume" record:="$([ "$record" = 1 ] && echo true || echo false)" || code=$?
 
 /usr/bin/python3 scripts/run_report.py "$folder" || code=1

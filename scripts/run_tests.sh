@@ -28,6 +28,10 @@ echo "== gtest + rostest (catkin run_tests)"
 echo "== pytest (ROS-free modules)"
 /usr/bin/python3 -m pytest -q --junitxml="$results/pytest/pytest.xml" || status=1
 
+echo "== make reproduce in small (tests/reproduce_smoke_test.py: 4 short runs through the stack)"
+/usr/bin/python3 -m pytest -q -p no:cacheprovider tests/reproduce_smoke_test.py \
+  --junitxml="$results/pytest/reproduce_smoke.xml" || status=1
+
 echo "== summary"
 scripts/test_summary.py "$results" || status=1
 exit $status

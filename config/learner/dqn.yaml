@@ -1,10 +1,24 @@
-# DQN on the measured state s = [x, y, v_L, omega] (GPS, odometry, IMU); paper defaults.
-# Every key not listed here takes its default from ekf_dqn_learning/config.py (DEFAULTS);
-# src/ekf_dqn_learning/README.md lists them all.
-algorithm: dqn
+# DQN, the project's default (make run ALGO=dqn, make reproduce): the paper's DQN (paper/dqn.yaml)
+# with the changes docs/results/learning_study.md measured as needed to learn the mission in
+# 150 episodes, on task "default" (0.5 s control tick). The measured state: GPS x, y;
+# odometry v and heading (dead reckoning from the start pose); IMU omega.
+# Every key not listed takes its value from paper/dqn.yaml, then ekf_dqn_learning/config.py.
+extends: paper/dqn.yaml
 run:
   name: dqn
-  seed: 0
-  episodes: 150
+  randomize_start: true          # every episode starts around the start pose (world file)
+  evaluate_after_training: true  # then 20 greedy episodes
+  eval_episodes: 20
 features:
-  source: measured
+  heading: true                  # sin, cos of yaw
+  target_one_hot: true           # which target is next
+  target_relative: true          # bearing (sin, cos) and distance of that target
+learning:
+  gamma: 0.99                    # the paper's range is [0.95, 0.99]
+epsilon:
+  decay: 0.97                    # per episode: 0.22 at episode 50, floor 0.01 from 151
+dqn:
+  target_network: true
+  target_sync_every: 500         # updates
+  double_dqn: true
+  loss: huber

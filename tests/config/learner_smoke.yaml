@@ -1,5 +1,5 @@
-# Three short EKF-DQN(1) episodes with a checkpoint after each: the system tests' run.
-extends: ../../config/learner/ekf_dqn_p1.yaml
+# Three short EKF-DQN(1) episodes of the paper configuration (task paper) with a checkpoint after each: the system tests' run.
+extends: ../../config/learner/paper/ekf_dqn_p1.yaml
 run:
   name: smoke
   seed: 4

@@ -15,22 +15,67 @@ def write(tmp_path, name, text):
 
 
 @pytest.mark.parametrize('name,algorithm,source,horizon', [
-    ('dqn.yaml', 'dqn', 'measured', 1),
-    ('ekf_dqn_p1.yaml', 'ekf_dqn', 'ekf_prediction', 1),
-    ('ekf_dqn_p2.yaml', 'ekf_dqn', 'ekf_prediction', 2),
-    ('qlearning.yaml', 'qlearning', 'measured', 1),
+    ('paper/dqn.yaml', 'dqn', 'measured', 1),
+    ('paper/ekf_dqn_p1.yaml', 'ekf_dqn', 'ekf_prediction', 1),
+    ('paper/ekf_dqn_p2.yaml', 'ekf_dqn', 'ekf_prediction', 2),
+    ('paper/qlearning.yaml', 'qlearning', 'measured', 1),
 ])
-def test_shipped_configs_load_with_paper_defaults(name, algorithm, source, horizon):
+def test_paper_configs_load_with_paper_defaults(name, algorithm, source, horizon):
     config = load_config(os.path.join(CONFIG_DIR, name))
     assert config['algorithm'] == algorithm
     assert config['features']['source'] == source
     assert config['features']['prediction_horizon'] == horizon
     assert config['run']['episodes'] == 150
+    assert not any(config['features'][k] for k in ('heading', 'target_one_hot',
+                                                   'target_relative', 'sonar'))
+    assert not config['dqn']['target_network'] and config['dqn']['loss'] == 'mse'
+    assert config['epsilon']['per'] == 'episode' and not config['run']['randomize_start']
     assert config['actions'] == [[3.0, 3.0], [1.5, 1.0], [1.0, 1.5]]
     assert config['dqn']['hidden_layers'] == [200, 200]
     assert config['dqn']['batch_size'] == 64 and config['dqn']['replay_capacity'] == 6000
     assert config['dqn']['learning_rate'] == 1e-3 and config['epsilon']['decay'] == 0.995
     assert 0.95 <= config['learning']['gamma'] <= 0.99
+
+
+def _without_state_source(config):
+    config = dict(config, algorithm=None, run=dict(config['run'], name=None))
+    config['features'] = dict(config['features'], source=None, prediction_horizon=None)
+    return config
+
+
+def test_default_dqn_and_ekf_dqn_differ_only_in_the_state_source():
+    dqn = load_config(os.path.join(CONFIG_DIR, 'dqn.yaml'))
+    for name, horizon in (('ekf_dqn_p1.yaml', 1), ('ekf_dqn_p2.yaml', 2)):
+        ekf = load_config(os.path.join(CONFIG_DIR, name))
+        assert ekf['features']['source'] == 'ekf_prediction'
+        assert ekf['features']['prediction_horizon'] == horizon
+        assert _without_state_source(ekf) == _without_state_source(dqn)
+
+
+def test_default_configs_keep_the_paper_network_and_actions():
+    paper = load_config(os.path.join(CONFIG_DIR, 'paper', 'dqn.yaml'))
+    default = load_config(os.path.join(CONFIG_DIR, 'dqn.yaml'))
+    for section in ('actions', 'reward', 'robot'):
+        assert default[section] == paper[section]
+    for key in ('hidden_layers', 'learning_rate', 'batch_size', 'replay_capacity'):
+        assert default['dqn'][key] == paper['dqn'][key]
+    assert default['run']['episodes'] == 150 and default['run']['randomize_start']
+    assert default['features']['target_relative'] and default['learning']['gamma'] == 0.99
+
+
+def test_every_shipped_config_loads():
+    names = [os.path.join(folder, f) for folder, _, files in os.walk(CONFIG_DIR)
+             for f in files if f.endswith('.yaml')]
+    assert len(names) >= 20
+    for name in names:
+        load_config(name)
+
+
+def test_epsilon_unit_and_target_centres_are_checked(tmp_path):
+    with pytest.raises(ConfigError, match='epsilon.per'):
+        load_config(write(tmp_path, 'e.yaml', 'epsilon: {per: tick}\n'))
+    with pytest.raises(ConfigError, match='target_centres'):
+        load_config(write(tmp_path, 't.yaml', 'features: {target_centres: [[1.0]]}\n'))
 
 
 def test_defaults_are_merged_and_ints_widen_to_floats(tmp_path):

@@ -19,6 +19,7 @@ FEATURE_SOURCES = ('measured', 'ekf_prediction')
 LOSSES = ('mse', 'huber')
 UPDATE_SCHEDULES = ('per_step', 'per_episode')
 EPSILON_KINDS = ('exponential', 'linear')
+EPSILON_UNITS = ('episode', 'step')
 STATE_FEATURE_NAMES = ('x', 'y', 'v', 'omega')
 
 DEFAULTS = {
@@ -29,6 +30,11 @@ DEFAULTS = {
         'episodes': 150,
         'checkpoint_every': 10,
         'eval_episodes': 10,
+        # Greedy evaluation of the final network right after training (learner_node).
+        'evaluate_after_training': False,
+        # Every episode starts at a pose drawn around the world's start (random_xy,
+        # random_theta of the world file), training and evaluation alike.
+        'randomize_start': False,
         'plot': True,
     },
     # Wheel angular velocities (w_l, w_r) in rad/s, one pair per discrete action.
@@ -54,6 +60,11 @@ DEFAULTS = {
         'sonar': False,
         'sonar_count': 16,
         'sonar_max_range': 5.0,
+        # Bearing (sin, cos) and distance of the active target from the source's own pose.
+        'target_relative': False,
+        # Target centres (m, map) in visiting order; learner_node reads them from the world
+        # file it is given (~world_file). These are config/worlds/track.yaml's.
+        'target_centres': [[3.0, 0.0], [5.5, 1.7], [4.5, 4.6]],
     },
     'reward': {
         'collision_penalty': 1.0,
@@ -66,6 +77,9 @@ DEFAULTS = {
         'decay': 0.995,
         'minimum': 0.01,
         'linear_episodes': 100,
+        # What the schedule counts: episodes (the paper's text) or training steps (the
+        # reading common in Keras DQN code, decay applied after every action).
+        'per': 'episode',
     },
     'learning': {
         'gamma': 0.95,
@@ -103,6 +117,7 @@ _CHOICES = {
     'dqn.loss': LOSSES,
     'dqn.update_schedule': UPDATE_SCHEDULES,
     'epsilon.kind': EPSILON_KINDS,
+    'epsilon.per': EPSILON_UNITS,
 }
 
 # Keys whose value must be a strictly positive number.
@@ -258,6 +273,10 @@ def validate(config, source):
         if len(pair) != 2:
             raise ConfigError(source, 'each action is a pair [w_l, w_r] in rad/s',
                               key='actions[%d]' % i)
+    for i, centre in enumerate(config['features']['target_centres']):
+        if len(centre) != 2:
+            raise ConfigError(source, 'each centre is [x, y] in metres',
+                              key='features.target_centres[%d]' % i)
     if len(config['features']['position_center']) != 2:
         raise ConfigError(source, 'must be [x, y]', key='features.position_center')
     if any(width <= 0 for width in config['dqn']['hidden_layers']):

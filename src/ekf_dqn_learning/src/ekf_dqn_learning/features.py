@@ -23,7 +23,8 @@ class FeatureExtractor:
     def __init__(self, source=MEASURED, prediction_horizon=1, normalise=True,
                  position_center=(0.0, 0.0), position_scale=5.0, speed_scale=0.6,
                  omega_scale=3.6, heading=False, target_one_hot=False, num_targets=3,
-                 sonar=False, sonar_count=16, sonar_max_range=5.0):
+                 sonar=False, sonar_count=16, sonar_max_range=5.0, target_relative=False,
+                 target_centres=()):
         if source not in (MEASURED, EKF_PREDICTION):
             raise ValueError('unknown feature source %r' % (source,))
         self.source = source
@@ -31,6 +32,8 @@ class FeatureExtractor:
         self.normalise = bool(normalise)
         # Without normalisation the vector is in physical units (map metres, m/s, rad/s);
         # normalised inputs keep the MLP's first layer well conditioned whatever the room.
+        # The target distance is scaled like positions, normalised or not.
+        self._position_scale = float(position_scale) if normalise else 1.0
         if self.normalise:
             self._center = (float(position_center[0]), float(position_center[1]))
             self._scales = (float(position_scale), float(speed_scale), float(omega_scale))
@@ -43,6 +46,10 @@ class FeatureExtractor:
         self.sonar = bool(sonar)
         self.sonar_count = int(sonar_count)
         self.sonar_max_range = float(sonar_max_range)
+        self.target_relative = bool(target_relative)
+        self.target_centres = [(float(x), float(y)) for x, y in target_centres]
+        if self.target_relative and not self.target_centres:
+            raise ValueError('target_relative features need the target centres')
         self.names = self._build_names()
         self.dim = len(self.names)
         self._buffer = np.zeros(self.dim, dtype=np.float32)
@@ -59,7 +66,9 @@ class FeatureExtractor:
                    omega_scale=fcfg['omega_scale'], heading=fcfg['heading'],
                    target_one_hot=fcfg['target_one_hot'], num_targets=fcfg['num_targets'],
                    sonar=fcfg['sonar'], sonar_count=fcfg['sonar_count'],
-                   sonar_max_range=fcfg['sonar_max_range'])
+                   sonar_max_range=fcfg['sonar_max_range'],
+                   target_relative=fcfg['target_relative'],
+                   target_centres=fcfg['target_centres'])
 
     def _build_names(self):
         names = ['x', 'y', 'v', 'omega']
@@ -70,6 +79,8 @@ class FeatureExtractor:
             names += ['target_%d' % i for i in range(self.num_targets + 1)]
         if self.sonar:
             names += ['sonar_%d' % i for i in range(self.sonar_count)]
+        if self.target_relative:
+            names += ['target_bearing_sin', 'target_bearing_cos', 'target_distance']
         return tuple(names)
 
     def base_state(self, obs):
@@ -87,6 +98,17 @@ class FeatureExtractor:
             raise ObservationError('predictions[%d] has horizon %d, expected %d'
                                    % (index, pred.horizon, self.prediction_horizon))
         return pred.x, pred.y, pred.yaw, pred.v, pred.omega
+
+    def _target_relative(self, x, y, yaw, next_target):
+        """Bearing of the active target from the robot's heading (sin, cos) and its distance
+        over position_scale, all from the source's own pose; zeros once every target is done.
+        """
+        if not 0 <= next_target < len(self.target_centres):
+            return 0.0, 0.0, 0.0
+        tx, ty = self.target_centres[next_target]
+        bearing = math.atan2(ty - y, tx - x) - yaw
+        distance = math.hypot(tx - x, ty - y)
+        return math.sin(bearing), math.cos(bearing), distance / self._position_scale
 
     def extract(self, obs):
         """The feature vector of `obs` as a new float32 array (safe to keep)."""
@@ -113,6 +135,9 @@ class FeatureExtractor:
             ranges = np.asarray(obs.sonar_ranges, dtype=np.float32)
             out[i:i + self.sonar_count] = np.clip(ranges, 0.0, self.sonar_max_range) \
                 / self.sonar_max_range
+            i += self.sonar_count
+        if self.target_relative:
+            out[i:i + 3] = self._target_relative(x, y, yaw, obs.mission.next_target)
         if not np.isfinite(out).all():
             # One NaN in the replay memory poisons every later update, so refuse it here.
             raise ObservationError('non-finite state %s = %s at t=%.3f'

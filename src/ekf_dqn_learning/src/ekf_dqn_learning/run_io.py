@@ -107,6 +107,22 @@ class RunDirectory:
         return best[1] if best else None
 
 
+TRAJECTORY_COLUMNS = ('episode', 'step', 'x', 'y', 'yaw', 'gps_x', 'gps_y', 'next_target',
+                      'action')
+
+
+def write_trajectory_csv(path, rows):
+    """Greedy episodes' per-tick poses (the state source's and GPS), for Figure 12."""
+    tmp = path + '.tmp'
+    with open(tmp, 'w', newline='') as stream:
+        writer = csv.writer(stream)
+        writer.writerow(TRAJECTORY_COLUMNS)
+        for row in rows:
+            writer.writerow([row[0], row[1]] + ['%.4f' % v for v in row[2:7]]
+                            + [row[7], row[8]])
+    os.replace(tmp, path)
+
+
 def save_checkpoint(path, payload):
     """torch.save to a temporary file, then rename over `path`."""
     payload = dict(payload, format=CHECKPOINT_FORMAT)

@@ -18,7 +18,8 @@ from .agents import Transition, make_agent
 from .errors import CheckpointError, ConfigError, LearnerError
 from .features import FeatureExtractor
 from .metrics import EpisodeRecord, RunMetrics, WallTimeSplit
-from .run_io import RunDirectory, load_checkpoint, records_from_checkpoint, save_checkpoint
+from .run_io import (RunDirectory, load_checkpoint, records_from_checkpoint, save_checkpoint,
+                     write_trajectory_csv)
 from .seeding import episode_seed, seed_everything
 
 LOG = logging.getLogger(__name__)
@@ -27,7 +28,8 @@ TRAIN_SEED_STREAM = 0
 EVAL_SEED_STREAM = 1
 
 # Keys a resumed run may change: they decide how long and how it reports, not what it learns.
-_RESUMABLE_KEYS = ('episodes', 'checkpoint_every', 'eval_episodes', 'plot')
+_RESUMABLE_KEYS = ('episodes', 'checkpoint_every', 'eval_episodes', 'plot',
+                   'evaluate_after_training')
 
 
 class _StopRequested(Exception):
@@ -207,7 +209,7 @@ class Trainer:
         if self.on_episode is not None:
             self.on_episode(record, self.metrics)
 
-    def _run_episode(self, episode, learn):
+    def _run_episode(self, episode, learn, trajectory=None):
         stream = TRAIN_SEED_STREAM if learn else EVAL_SEED_STREAM
         obs = self.env.reset(episode_seed(self.config['run']['seed'], episode, stream))
         wall_start = time.perf_counter()
@@ -226,6 +228,10 @@ class Trainer:
             t_act = time.perf_counter()
             action, q_values = self.agent.act(state, greedy=not learn)
             q_sum += float(q_values.max())
+            if trajectory is not None:
+                x, y, yaw = self.features.base_state(obs)[:3]
+                trajectory.append((episode, steps, x, y, yaw, obs.gps_x, obs.gps_y,
+                                   obs.mission.next_target, action))
             t_env = time.perf_counter()
             obs, reward, done, info = self.env.step(action)
             t_features = time.perf_counter()
@@ -266,13 +272,15 @@ class Trainer:
         self.run.create()
         self.run.eval_episodes.rewrite([])
         metrics = RunMetrics()
+        trajectory = []
         for episode in range(episodes):
-            record = self._run_episode(episode, learn=False)
+            record = self._run_episode(episode, learn=False, trajectory=trajectory)
             metrics.add(record)
             self.run.eval_episodes.append(record)
             LOG.info('eval %d/%d return %.3f success %s targets %d steps %d', episode + 1,
                      episodes, record.episode_return, record.success, record.targets_reached,
                      record.steps)
+        write_trajectory_csv(self.run.file('eval_trajectory.csv'), trajectory)
         summary = dict(metrics.summary(), algorithm=self.config['algorithm'], greedy=True)
         self.run.write_json('eval_summary.json', summary)
         return metrics

@@ -16,6 +16,7 @@ from ekf_dqn_learning.config import load_config
 from ekf_dqn_learning.errors import LearnerError
 from ekf_dqn_learning.reward import RewardFunction
 from ekf_dqn_learning.trainer import Trainer
+from ekf_dqn_learning.world_targets import load_target_centres
 from ekf_dqn_msgs.msg import EpisodeSummary
 
 from .lockstep_env import LockstepEnv, SimulatorLost
@@ -28,10 +29,13 @@ class LearnerNode:
     def __init__(self):
         self.config_path = rospy.get_param('~config')
         overrides = {'run': {}}
-        for key, unset in (('seed', -1), ('episodes', 0)):
+        for key, unset in (('seed', -1), ('episodes', 0), ('eval_episodes', -1)):
             value = rospy.get_param('~' + key, unset)
             if value != unset:
                 overrides['run'][key] = value
+        if rospy.has_param('~evaluate_after_training'):
+            overrides['run']['evaluate_after_training'] = \
+                rospy.get_param('~evaluate_after_training')
         self.config = load_config(self.config_path, overrides)
         # The GPS datum belongs to the world, not the learner: the launch file sets it once.
         datum = rospy.get_param('~datum', self.config['features']['gps_datum'])
@@ -42,6 +46,11 @@ class LearnerNode:
         for key in ('wheel_radius', 'wheel_separation'):
             if key in robot:
                 self.config['robot'][key] = float(robot[key])
+        # And so are the targets: a state that uses them reads the world the simulator runs.
+        world_file = rospy.get_param('~world_file', '')
+        if world_file:
+            self.config['features']['target_centres'] = [
+                list(c) for c in load_target_centres(world_file)]
         self.mode = rospy.get_param('~mode', 'train')
         if self.mode not in ('train', 'evaluate'):
             raise LearnerError("~mode must be 'train' or 'evaluate', not %r" % self.mode)
@@ -53,7 +62,8 @@ class LearnerNode:
             RewardFunction.from_config(self.config),
             need_prediction=self.config['features']['source'] == 'ekf_prediction',
             need_sonar=self.config['features']['sonar'],
-            randomize_start=rospy.get_param('~randomize_start', False),
+            randomize_start=rospy.get_param('~randomize_start',
+                                            self.config['run']['randomize_start']),
             step_timeout=rospy.get_param('~step_timeout', 5.0),
             connect_timeout=rospy.get_param('~connect_timeout', 30.0))
         self.episode_pub = rospy.Publisher('learner/episode', EpisodeSummary, queue_size=10,
@@ -83,7 +93,12 @@ class LearnerNode:
             return 0
         result = self.trainer.train(resume=self.resume, overwrite=self.overwrite)
         report(self.trainer.run.path, result.status, result.metrics)
-        return 0 if result.completed else 130
+        if not result.completed:
+            return 130
+        if self.config['run']['evaluate_after_training'] and self.config['run']['eval_episodes']:
+            metrics = self.trainer.evaluate()
+            report(self.trainer.run.path, 'greedy evaluation', metrics)
+        return 0
 
 
 def report(run_path, status, metrics):

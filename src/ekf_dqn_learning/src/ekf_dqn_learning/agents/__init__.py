@@ -14,6 +14,9 @@ def make_agent(config, feature_extractor, seed):
     schedule = epsilon_schedule_from_config(config)
     algorithm = config['algorithm']
     if algorithm == 'qlearning':
-        return QLearningAgent.from_config(config, feature_extractor.names, schedule, seed)
-    agent_class = EkfDQNAgent if algorithm == 'ekf_dqn' else DQNAgent
-    return agent_class.from_config(config, feature_extractor.dim, schedule, seed)
+        agent = QLearningAgent.from_config(config, feature_extractor.names, schedule, seed)
+    else:
+        agent_class = EkfDQNAgent if algorithm == 'ekf_dqn' else DQNAgent
+        agent = agent_class.from_config(config, feature_extractor.dim, schedule, seed)
+    agent.epsilon_per = config['epsilon']['per']
+    return agent

@@ -24,9 +24,10 @@ class Agent(abc.ABC):
 
     algorithm = ''
 
-    def __init__(self, num_actions, epsilon_schedule, seed):
+    def __init__(self, num_actions, epsilon_schedule, seed, epsilon_per='episode'):
         self.num_actions = int(num_actions)
         self.epsilon_schedule = epsilon_schedule
+        self.epsilon_per = epsilon_per
         self.episode = 0                 # episodes completed; selects epsilon
         self.total_steps = 0
         self.rng = np.random.default_rng(seed)
@@ -34,8 +35,9 @@ class Agent(abc.ABC):
 
     @property
     def epsilon(self):
-        """Exploration rate of the current episode."""
-        return self.epsilon_schedule.value(self.episode)
+        """Exploration rate now: of this episode, or of this training step (epsilon.per)."""
+        index = self.total_steps if self.epsilon_per == 'step' else self.episode
+        return self.epsilon_schedule.value(index)
 
     def act(self, state, greedy=False):
         """(action index, q values of `state`); explores with probability epsilon unless greedy."""

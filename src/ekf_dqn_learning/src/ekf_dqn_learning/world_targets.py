@@ -1,0 +1,35 @@
+"""Target centres from a world file, for features that need to know where the targets are.
+
+The robot knows its map: the targets' positions are part of the world file the simulator
+loads, not ground truth about the robot, so a state may use them together with the
+robot's own (measured or estimated) pose.
+"""
+
+import math
+
+import yaml
+
+from .errors import ConfigError
+
+
+def load_target_centres(path):
+    """[(x, y), ...] in visiting order from a world YAML's `targets:` list (map metres)."""
+    try:
+        with open(path) as stream:
+            world = yaml.safe_load(stream)
+    except FileNotFoundError:
+        raise ConfigError(path, 'world file not found') from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(path, 'malformed YAML: %s' % exc) from None
+    targets = world.get('targets') if isinstance(world, dict) else None
+    if not isinstance(targets, list) or not targets:
+        raise ConfigError(path, 'needs a non-empty list', key='targets')
+    centres = []
+    for i, target in enumerate(targets):
+        centre = target.get('center') if isinstance(target, dict) else None
+        if (not isinstance(centre, list) or len(centre) != 2
+                or not all(isinstance(c, (int, float)) and not isinstance(c, bool)
+                           and math.isfinite(c) for c in centre)):
+            raise ConfigError(path, 'must be [x, y] in metres', key='targets[%d].center' % i)
+        centres.append((float(centre[0]), float(centre[1])))
+    return centres

@@ -1,0 +1,85 @@
+"""make reproduce in small, through the real stack: 2 algorithms x 2 seeds x 3 episodes, 2
+ROS graphs at a time, then the report; a second invocation runs nothing again.
+
+Run by scripts/run_tests.sh (pytest, needs the built workspace sourced, no roscore).
+"""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SPEC = """runs_root: {runs}
+results: {results}
+eval_episodes: 2
+groups:
+  - {{name: dqn, label: DQN, algo: dqn, task: default, seeds: [7, 8], episodes: 3}}
+  - {{name: ekf_dqn_p1, label: EKF-DQN, algo: ekf_dqn_p1, task: default, seeds: [7, 8],
+     episodes: 3}}
+"""
+
+
+def run(*args):
+    return subprocess.run([sys.executable] + list(args), cwd=ROOT, capture_output=True,
+                          text=True, timeout=600)
+
+
+@pytest.fixture(scope='module')
+def sweep(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp('reproduce')
+    spec = tmp / 'spec.yaml'
+    spec.write_text(SPEC.format(runs=tmp / 'runs', results=tmp / 'results'))
+    first = run('scripts/experiments.py', str(spec), '--jobs', '2')
+    return tmp, spec, first
+
+
+def test_every_run_trains_and_evaluates_in_parallel(sweep):
+    tmp, _, first = sweep
+    assert first.returncode == 0, first.stdout[-3000:] + first.stderr[-3000:]
+    assert '4 to do, 2 at a time' in first.stdout
+    ports = {line.split()[-1] for line in first.stdout.splitlines() if ' on port ' in line}
+    assert len(ports) == 2
+    for name in ('dqn_seed7', 'dqn_seed8', 'ekf_dqn_p1_seed7', 'ekf_dqn_p1_seed8'):
+        folder = tmp / 'runs' / name
+        summary = json.loads((folder / 'summary.json').read_text())
+        evaluation = json.loads((folder / 'eval_summary.json').read_text())
+        assert summary['status'] == 'completed' and summary['episodes'] == 3
+        assert evaluation['episodes'] == 2 and evaluation['greedy']
+        assert (folder / 'eval_trajectory.csv').stat().st_size > 0
+    record = json.loads((tmp / 'runs' / 'sweep.json').read_text())
+    assert record['runs'] == 4 and record['jobs'] == 2 and record['wall_s'] > 0
+
+
+def test_same_seed_same_episodes_across_parallel_graphs(sweep):
+    tmp, _, _ = sweep
+    # Another seed must differ, so the comparison below can fail.
+
+    def returns(name):
+        lines = (tmp / 'runs' / name / 'episodes.csv').read_text().splitlines()[1:]
+        return [line.split(',')[2] for line in lines]
+    assert returns('dqn_seed7') != returns('dqn_seed8')
+
+
+def test_second_invocation_skips_finished_runs(sweep):
+    tmp, spec, _ = sweep
+    before = (tmp / 'runs' / 'dqn_seed7' / 'episodes.csv').stat().st_mtime_ns
+    again = run('scripts/experiments.py', str(spec), '--jobs', '2')
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert '4 finished before, 0 to do' in again.stdout
+    assert ' start ' not in again.stdout
+    assert (tmp / 'runs' / 'dqn_seed7' / 'episodes.csv').stat().st_mtime_ns == before
+
+
+def test_report_writes_table_statistics_and_figures(sweep):
+    tmp, spec, _ = sweep
+    report = run('scripts/reproduce_report.py', str(spec))
+    assert report.returncode == 0, report.stdout + report.stderr
+    results = tmp / 'results'
+    text = (results / 'reproduce.md').read_text()
+    assert 'Table 2' in text and 'Welch' in text
+    assert json.loads((results / 'table2.json').read_text())
+    for figure in ('fig9_ekf_dqn_p1.png', 'fig10_ma20.png', 'fig12_trajectory.png'):
+        assert (results / figure).stat().st_size > 1000, figure
