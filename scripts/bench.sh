@@ -43,5 +43,8 @@ section "training run through the full ROS stack, EKF-DQN(p=1), $episodes episod
 /usr/bin/python3 scripts/bench_training.py --episodes "$episodes" --sim-us "$sim_us" \
   --ekf-us "$ekf_us" || status=1
 
+section "experiment sweep: 1 vs N ROS graphs at a time (make reproduce: target <= 30 min)"
+/usr/bin/python3 scripts/bench_sweep.py || status=1
+
 rm -rf "$out"
 exit $status

@@ -35,7 +35,7 @@ def main():
     runs_root = args.keep or tempfile.mkdtemp(prefix='bench_training_')
     cmd = ['roslaunch', '-p', str(args.port), os.path.join(ROOT, 'launch', 'navigation.launch'),
            'algo:=' + args.algo, 'episodes:=%d' % args.episodes, 'seed:=%d' % args.seed,
-           'run_name:=bench', 'runs_root:=' + runs_root, 'overwrite:=true']
+           'run_name:=bench', 'runs_root:=' + runs_root, 'overwrite:=true', 'evaluate:=false']
     start = time.monotonic()
     with open(os.path.join(runs_root, 'roslaunch.log'), 'w') as log:
         subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, check=False)
