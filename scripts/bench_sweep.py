@@ -35,6 +35,7 @@ def timed_sweep(tmp, jobs, runs, episodes):
     start = time.monotonic()
     with open(os.path.join(folder, 'sweep.log'), 'w') as log:
         code = subprocess.run([sys.executable, os.path.join(ROOT, 'scripts', 'experiments.py'),
+                               '--first-port', '11711',
                                spec, '--jobs', str(jobs)], stdout=log, stderr=subprocess.STDOUT,
                               cwd=ROOT).returncode
     return code, time.monotonic() - start, os.path.join(folder, 'sweep.log')

@@ -15,6 +15,7 @@ import datetime
 import json
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -27,6 +28,34 @@ from ekf_dqn_learning.experiments import (DONE, TODO_EVALUATE, TODO_RESUME, Prog
                                           format_duration, job_todo, load_spec, read_json)
 
 FIRST_PORT = 11411
+
+
+def port_is_free(port):
+    """Nothing listens on `port`: a master there would merge two runs into one graph."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as probe:
+        probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            probe.bind(('', port))
+        except OSError:
+            return False
+    return True
+
+
+def free_port(start, taken):
+    port = start
+    while port in taken or not port_is_free(port):
+        port += 1
+    return port
+
+
+def _default_sigint():
+    # A sweep started in the background inherits SIGINT ignored; its graphs must still stop
+    # on the SIGINT that Slot.stop sends, the way roslaunch stops on Ctrl-C.
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+def _sigterm_as_interrupt(signum, frame):
+    raise KeyboardInterrupt()
 
 
 def launch_command(job, todo, spec, port):
@@ -62,7 +91,8 @@ class Slot:
         # Own process group: Ctrl-C of the sweep stops each graph through its roslaunch.
         self.proc = subprocess.Popen(launch_command(job, todo, spec, port), cwd=ROOT, env=env,
                                      stdout=self.log, stderr=subprocess.STDOUT,
-                                     stdin=subprocess.DEVNULL, start_new_session=True)
+                                     stdin=subprocess.DEVNULL, start_new_session=True,
+                                     preexec_fn=_default_sigint)
 
     def poll(self):
         return self.proc.poll()
@@ -98,7 +128,7 @@ def describe(job):
     return ', '.join(parts)
 
 
-def run_sweep(spec, jobs, workers):
+def run_sweep(spec, jobs, workers, first_port=FIRST_PORT):
     todo = [(job, job_todo(job, spec.eval_episodes)) for job in jobs]
     pending = [(job, what) for job, what in todo if what != DONE]
     progress = Progress(len(todo), len(todo) - len(pending), workers)
@@ -106,12 +136,12 @@ def run_sweep(spec, jobs, workers):
           % (os.path.relpath(spec.path, ROOT), len(todo), len(todo) - len(pending),
              len(pending), workers), flush=True)
     running, failed = {}, []
-    free_ports = [FIRST_PORT + i for i in range(workers)]
+    previous = signal.signal(signal.SIGTERM, _sigterm_as_interrupt)
     try:
         while pending or running:
-            while pending and free_ports:
+            while pending and len(running) < workers:
                 job, what = pending.pop(0)
-                slot = Slot(job, what, spec, free_ports.pop(0))
+                slot = Slot(job, what, spec, free_port(first_port, set(running)))
                 running[slot.port] = slot
                 print('  start %s (%s) on port %d' % (job.name, what, slot.port), flush=True)
             time.sleep(0.5)
@@ -121,7 +151,6 @@ def run_sweep(spec, jobs, workers):
                     continue
                 slot.stop()
                 del running[port]
-                free_ports.append(port)
                 left = job_todo(slot.job, spec.eval_episodes)
                 if code == 0 and left == DONE:
                     progress.finished(time.monotonic() - slot.start)
@@ -139,6 +168,8 @@ def run_sweep(spec, jobs, workers):
         for slot in running.values():
             slot.stop()
         return 130
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     return 1 if failed else 0
 
 
@@ -148,6 +179,8 @@ def main(argv=None):
     parser.add_argument('--jobs', type=int, default=os.cpu_count() or 1,
                         help='runs at a time (default: core count)')
     parser.add_argument('--groups', default='', help='comma-separated group names (default: all)')
+    parser.add_argument('--first-port', type=int, default=FIRST_PORT,
+                        help='ROS master ports are the first free ones from here')
     args = parser.parse_args(argv)
     if args.jobs < 1:
         parser.error('--jobs must be >= 1')
@@ -162,7 +195,7 @@ def main(argv=None):
         print('experiments: no group %s in %s' % (', '.join(unknown), args.spec), file=sys.stderr)
         return 2
     start, started = time.monotonic(), _now()
-    code = run_sweep(spec, spec.jobs(groups), args.jobs)
+    code = run_sweep(spec, spec.jobs(groups), args.jobs, args.first_port)
     wall = time.monotonic() - start
     print('sweep %s in %s' % ('finished' if code == 0 else 'stopped (exit %d)' % code,
                               format_duration(wall)), flush=True)

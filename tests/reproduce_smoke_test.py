@@ -32,7 +32,7 @@ def sweep(tmp_path_factory):
     tmp = tmp_path_factory.mktemp('reproduce')
     spec = tmp / 'spec.yaml'
     spec.write_text(SPEC.format(runs=tmp / 'runs', results=tmp / 'results'))
-    first = run('scripts/experiments.py', str(spec), '--jobs', '2')
+    first = run('scripts/experiments.py', str(spec), '--jobs', '2', '--first-port', '11611')
     return tmp, spec, first
 
 
@@ -66,7 +66,7 @@ def test_same_seed_same_episodes_across_parallel_graphs(sweep):
 def test_second_invocation_skips_finished_runs(sweep):
     tmp, spec, _ = sweep
     before = (tmp / 'runs' / 'dqn_seed7' / 'episodes.csv').stat().st_mtime_ns
-    again = run('scripts/experiments.py', str(spec), '--jobs', '2')
+    again = run('scripts/experiments.py', str(spec), '--jobs', '2', '--first-port', '11611')
     assert again.returncode == 0, again.stdout + again.stderr
     assert '4 finished before, 0 to do' in again.stdout
     assert ' start ' not in again.stdout
@@ -81,5 +81,9 @@ def test_report_writes_table_statistics_and_figures(sweep):
     text = (results / 'reproduce.md').read_text()
     assert 'Table 2' in text and 'Welch' in text
     assert json.loads((results / 'table2.json').read_text())
-    for figure in ('fig9_ekf_dqn_p1.png', 'fig10_ma20.png', 'fig12_trajectory.png'):
+    for figure in ('fig9_ekf_dqn_p1.png', 'fig10_ma20.png'):
         assert (results / figure).stat().st_size > 1000, figure
+    # Figure 12 shows a successful greedy episode; 3 training episodes rarely give one.
+    assert ((results / 'fig12_trajectory.png').exists()
+            or 'no successful greedy episode' in text)
+    assert 'qlearning' in text and 'missing' in text     # a group the spec lacks

@@ -46,3 +46,7 @@ groups:
      change: "Eq. 11's state on the 0.1 s tick (factorial with the two rows above)"}
   - {name: paper, algo: paper/ekf_dqn_p1, task: paper, seeds: [100, 101, 102],
      change: "ladder 0: the paper's EKF-DQN(1) literally, 0.1 s tick"}
+  - {name: epsilon_095, algo: study/epsilon_095, task: default, seeds: [100, 101, 102],
+     change: "default with epsilon x0.95 per episode"}
+  - {name: dqn_precise_gps, algo: dqn, task: default_precise_gps, seeds: [100, 101, 102],
+     change: "DQN (measured state) with a GPS of sigma 0.05 m instead of 0.25 m"}

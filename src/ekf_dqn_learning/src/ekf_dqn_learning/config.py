@@ -177,7 +177,7 @@ def _load_chain(path, seen):
     """The layers of `path`, base files first. `extends` is relative to the extending file."""
     if path in seen:
         raise ConfigError(path, 'circular "extends" chain: %s' % ' -> '.join(seen + [path]))
-    data = _read_yaml(path)
+    data = read_yaml_mapping(path)
     parent = data.pop('extends', None)
     layers = []
     if parent is not None:
@@ -188,12 +188,13 @@ def _load_chain(path, seen):
     return layers + [(path, data)]
 
 
-def _read_yaml(path):
+def read_yaml_mapping(path, what='config file'):
+    """A YAML file whose top level is a mapping ({} when empty); ConfigError names the file."""
     try:
         with open(path) as stream:
             data = yaml.safe_load(stream)
     except FileNotFoundError:
-        raise ConfigError(path, 'config file not found') from None
+        raise ConfigError(path, '%s not found' % what) from None
     except yaml.YAMLError as exc:
         raise ConfigError(path, 'malformed YAML: %s' % exc) from None
     if data is None:

@@ -13,8 +13,7 @@ import os
 from dataclasses import dataclass, field
 from typing import List
 
-import yaml
-
+from .config import read_yaml_mapping
 from .errors import ConfigError
 
 _GROUP_KEYS = {'name', 'label', 'algo', 'task', 'seeds', 'episodes', 'change', 'world'}
@@ -70,15 +69,7 @@ class Spec:
 
 def load_spec(path, root):
     """Parse and check a spec; relative paths in it are relative to `root` (the repo)."""
-    try:
-        with open(path) as stream:
-            data = yaml.safe_load(stream)
-    except FileNotFoundError:
-        raise ConfigError(path, 'experiment spec not found') from None
-    except yaml.YAMLError as exc:
-        raise ConfigError(path, 'malformed YAML: %s' % exc) from None
-    if not isinstance(data, dict):
-        raise ConfigError(path, 'top level must be a mapping')
+    data = read_yaml_mapping(path, 'experiment spec')
     unknown = set(data) - _SPEC_KEYS
     if unknown:
         raise ConfigError(path, 'unknown keys %s (known: %s)' % (sorted(unknown),

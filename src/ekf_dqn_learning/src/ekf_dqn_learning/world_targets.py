@@ -7,21 +7,13 @@ robot's own (measured or estimated) pose.
 
 import math
 
-import yaml
-
+from .config import read_yaml_mapping
 from .errors import ConfigError
 
 
 def load_target_centres(path):
     """[(x, y), ...] in visiting order from a world YAML's `targets:` list (map metres)."""
-    try:
-        with open(path) as stream:
-            world = yaml.safe_load(stream)
-    except FileNotFoundError:
-        raise ConfigError(path, 'world file not found') from None
-    except yaml.YAMLError as exc:
-        raise ConfigError(path, 'malformed YAML: %s' % exc) from None
-    targets = world.get('targets') if isinstance(world, dict) else None
+    targets = read_yaml_mapping(path, 'world file').get('targets')
     if not isinstance(targets, list) or not targets:
         raise ConfigError(path, 'needs a non-empty list', key='targets')
     centres = []

@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""Writes the learning-study table of a sweep: one row per group of the spec.
+
+    scripts/study_report.py config/experiments/study.yaml [--out FILE]
+
+Columns: change, config, seeds finished, training and greedy success, reward average, first
+episode with MA20 >= 7 per seed, mean wall time per run. Default FILE:
+<spec results>/learning_study_table.md. Exit code 1 when no run is finished, 2 on a bad spec.
+"""
+
+import argparse
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+
+from ekf_dqn_learning.errors import ConfigError  # noqa: E402
+from ekf_dqn_learning.experiments import load_spec  # noqa: E402
+from ekf_dqn_learning.paper_results import finished_run_count, study_markdown  # noqa: E402
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('spec', help='config/experiments/*.yaml')
+    parser.add_argument('--out', default='',
+                        help='output file (default: <results>/learning_study_table.md)')
+    parser.add_argument('--root', default=ROOT, help='repository root the spec is relative to')
+    args = parser.parse_args(argv)
+    try:
+        spec = load_spec(args.spec, args.root)
+    except ConfigError as exc:
+        print('study_report: %s' % exc, file=sys.stderr)
+        return 2
+    if finished_run_count(spec) == 0:
+        print('study_report: no finished run under %s' % spec.runs_root, file=sys.stderr)
+        return 1
+    out = args.out or os.path.join(spec.results, 'learning_study_table.md')
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    title = '# Learning study: %s\n\n' % os.path.basename(spec.path)
+    if spec.description:
+        title += spec.description + '\n\n'
+    tmp = out + '.tmp'
+    with open(tmp, 'w') as stream:
+        stream.write(title + study_markdown(spec))
+    os.replace(tmp, out)
+    print('wrote %s' % out)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

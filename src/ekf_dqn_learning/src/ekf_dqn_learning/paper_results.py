@@ -1,0 +1,727 @@
+"""The paper's Table 2, its statistics and the learning-study table, from a sweep's run folders.
+
+A sweep (experiments.py) leaves one folder per (group, seed). This module reads the finished
+ones (summary.json status 'completed'), reports the others as missing, and turns them into
+markdown and JSON-ready dicts: Table 2 next to the paper's numbers, EKF-DQN vs DQN tests and
+intervals, the study table, and Figures 9-12 (write_figures). ROS-free.
+
+Units: success rates in % (0..100), returns in the reward's units, episodes 1-based.
+"""
+
+import csv
+import math
+import os
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+import yaml
+
+from . import plots
+from .experiments import Group, read_json
+from .metrics import MOVING_AVERAGE_WINDOW, moving_average
+from .stats import (PAPER_P, PAPER_T, PAPER_T_TEST_DESCRIPTION, PAPER_TABLE2, bootstrap_ci,
+                    bootstrap_diff_ci, mean_ci95, paper_t_test, paper_t_test_candidates,
+                    student_t_test, welch_t_test)
+
+MA20_THRESHOLD = 7.0
+TABLE2_GROUPS = ('dqn', 'ekf_dqn_p1', 'ekf_dqn_p2')
+BASELINE = 'dqn'
+TREATMENTS = ('ekf_dqn_p1', 'ekf_dqn_p2')
+METRICS = (('success_rate', 'success rate (%)'), ('reward_average', 'reward average'))
+DEFAULT_WORLD = 'track'   # launch/navigation.launch's default world
+DASH = '—'
+
+
+# --------------------------------------------------------------------------- run folders
+
+@dataclass
+class RunResult:
+    """One finished run: its training metrics (Table 2's) and its greedy evaluation."""
+
+    group: str
+    seed: int
+    run_dir: str
+    episodes: int
+    success_rate: float                   # % of training episodes that were successes
+    reward_average: float                 # mean return over all training episodes
+    final_ma20: float                     # MA20 of the return after the last episode
+    best_return: float
+    first_ma20_episode: Optional[int]     # first episode (1-based) with MA20 >= threshold
+    greedy_success_rate: Optional[float]  # % (epsilon = 0 evaluation), None: not evaluated
+    greedy_mean_return: Optional[float]
+    greedy_episodes: Optional[int]
+    wall_s: float                         # learner wall seconds of the training episodes
+    returns: List[float] = field(default_factory=list, repr=False)
+
+    def to_dict(self):
+        return {k: v for k, v in self.__dict__.items() if k != 'returns'}
+
+
+@dataclass
+class MissingRun:
+    group: str
+    seed: int
+    run_dir: str
+    reason: str
+
+    def to_dict(self):
+        return dict(self.__dict__)
+
+
+@dataclass
+class GroupResults:
+    group: Group
+    runs: List[RunResult]        # finished runs, in the spec's seed order
+    missing: List[MissingRun]
+
+    @property
+    def name(self):
+        return self.group.name
+
+    @property
+    def label(self):
+        return self.group.label
+
+    def values(self, attribute):
+        """The finished runs' `attribute`, None values left out."""
+        return [getattr(r, attribute) for r in self.runs if getattr(r, attribute) is not None]
+
+    def run_for_seed(self, seed):
+        for run in self.runs:
+            if run.seed == seed:
+                return run
+        return None
+
+    def missing_for_seed(self, seed):
+        for run in self.missing:
+            if run.seed == seed:
+                return run
+        return None
+
+
+def read_csv_rows(path):
+    """A CSV as a list of dicts, [] when the file is missing."""
+    try:
+        with open(path, newline='') as stream:
+            return list(csv.DictReader(stream))
+    except FileNotFoundError:
+        return []
+
+
+def first_episode_at_or_above(returns, threshold=MA20_THRESHOLD, window=MOVING_AVERAGE_WINDOW):
+    """First episode (1-based) whose trailing `window`-episode average is >= threshold, else None.
+
+    Only full windows count (episode >= window): the shorter averages of Figure 9's first
+    episodes would let one lucky early episode pass the bar.
+    """
+    ma = moving_average(returns, window)
+    hits = np.nonzero(ma[window - 1:] >= threshold)[0]
+    return int(hits[0]) + window if hits.size else None
+
+
+def _float(value):
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return float('nan')
+
+
+def _opt_float(value):
+    if value is None:
+        return None
+    value = _float(value)
+    return value if math.isfinite(value) else None
+
+
+def load_run(group_name, seed, run_dir, threshold=MA20_THRESHOLD):
+    """RunResult of a finished run folder, or MissingRun saying why it does not count."""
+    def missing(reason):
+        return MissingRun(group_name, seed, run_dir, reason)
+
+    if not os.path.isdir(run_dir):
+        return missing('no run folder')
+    summary = read_json(os.path.join(run_dir, 'summary.json'))
+    if summary is None:
+        return missing('not finished (no readable summary.json)')
+    if summary.get('status') != 'completed':
+        return missing('not finished (status %s)' % summary.get('status'))
+    rows = read_csv_rows(os.path.join(run_dir, 'episodes.csv'))
+    if not rows:
+        return missing('completed but episodes.csv is missing or empty')
+    returns = [_float(row['return']) for row in rows]
+    successes = [_float(row['success']) for row in rows]
+    wall = summary.get('wall_s')
+    if wall is None:
+        wall = sum(_float(row.get('wall_s')) for row in rows)
+    evaluation = read_json(os.path.join(run_dir, 'eval_summary.json'))
+    greedy_rate = greedy_return = greedy_episodes = None
+    if evaluation is not None and evaluation.get('episodes'):
+        rate = _opt_float(evaluation.get('success_rate'))
+        greedy_rate = None if rate is None else 100.0 * rate
+        greedy_return = _opt_float(evaluation.get('mean_return'))
+        greedy_episodes = int(evaluation['episodes'])
+    return RunResult(
+        group=group_name, seed=seed, run_dir=run_dir, episodes=len(rows),
+        success_rate=100.0 * float(np.mean(successes)),
+        reward_average=float(np.mean(returns)),
+        final_ma20=float(moving_average(returns)[-1]), best_return=float(np.max(returns)),
+        first_ma20_episode=first_episode_at_or_above(returns, threshold),
+        greedy_success_rate=greedy_rate, greedy_mean_return=greedy_return,
+        greedy_episodes=greedy_episodes, wall_s=float(wall), returns=returns)
+
+
+def load_group_results(spec, group, threshold=MA20_THRESHOLD):
+    """GroupResults of `group` (a Group or its name): finished runs and the missing ones."""
+    if not isinstance(group, Group):
+        group = spec.group(group)
+    runs, missing = [], []
+    for job in spec.jobs([group.name]):
+        result = load_run(group.name, job.seed, job.run_dir, threshold)
+        (runs if isinstance(result, RunResult) else missing).append(result)
+    return GroupResults(group, runs, missing)
+
+
+def load_results(spec, names, threshold=MA20_THRESHOLD):
+    """{name: GroupResults or None (no such group in the spec)}."""
+    names_in_spec = {g.name for g in spec.groups}
+    return {name: (load_group_results(spec, name, threshold) if name in names_in_spec else None)
+            for name in names}
+
+
+def finished_run_count(spec):
+    return sum(len(load_group_results(spec, g).runs) for g in spec.groups)
+
+
+# --------------------------------------------------------------------------- formatting
+
+def _fmt(value, digits=2, suffix=''):
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return DASH
+    return '%.*f%s' % (digits, value, suffix)
+
+
+def _fmt_mean_ci(values, digits=2):
+    if not values:
+        return DASH
+    mean, half = mean_ci95(values)
+    if not math.isfinite(half):
+        return '%.*f (n=1)' % (digits, mean)
+    return '%.*f ± %.*f' % (digits, mean, digits, half)
+
+
+def _fmt_interval(interval, digits=2):
+    if interval is None:
+        return DASH
+    return '[%.*f, %.*f]' % (digits, interval[0], digits, interval[1])
+
+
+def _fmt_p(p):
+    if p is None or not math.isfinite(p):
+        return DASH
+    return '%.4f' % p if p >= 1e-4 else '%.1e' % p
+
+
+def _table(header, rows):
+    lines = ['| ' + ' | '.join(header) + ' |', '|' + '---|' * len(header)]
+    lines += ['| ' + ' | '.join(str(c) for c in row) + ' |' for row in rows]
+    return '\n'.join(lines)
+
+
+def _label(name, results):
+    if results is not None:
+        return results.label
+    return PAPER_TABLE2.get(name, {}).get('label', name)
+
+
+def missing_lines(name, missing):
+    """'- group: seeds 1, 2 missing (reason)' per reason, from MissingRun dicts."""
+    reasons = {}
+    for run in missing:
+        reasons.setdefault(run['reason'], []).append(str(run['seed']))
+    return ['- %s: seed%s %s missing (%s)'
+            % (name, 's' if len(seeds) > 1 else '', ', '.join(seeds), reason)
+            for reason, seeds in reasons.items()]
+
+
+def _missing_lines(results_by_name):
+    lines = []
+    for name, results in results_by_name.items():
+        if results is None:
+            lines.append('- %s: missing (no such group in the spec)' % name)
+        else:
+            lines += missing_lines(name, [m.to_dict() for m in results.missing])
+    return lines
+
+
+# --------------------------------------------------------------------------- Table 2
+
+def table2_data(spec, groups=TABLE2_GROUPS, threshold=MA20_THRESHOLD):
+    """Our Table 2 (per seed and final averages) with the paper's, as a JSON-ready dict."""
+    results = load_results(spec, groups, threshold)
+    out = {}
+    for name in groups:
+        res = results[name]
+        entry = {'label': _label(name, res), 'in_spec': res is not None,
+                 'paper': PAPER_TABLE2.get(name)}
+        if res is not None:
+            rewards, rates = res.values('reward_average'), res.values('success_rate')
+            entry.update(
+                seeds=list(res.group.seeds), runs=[r.to_dict() for r in res.runs],
+                missing=[m.to_dict() for m in res.missing],
+                final={'n': len(res.runs),
+                       'reward_average': float(np.mean(rewards)) if rewards else None,
+                       'success_rate': float(np.mean(rates)) if rates else None})
+        out[name] = entry
+    return out
+
+
+def table2_markdown(spec, groups=TABLE2_GROUPS, threshold=MA20_THRESHOLD):
+    """Table 2's layout (per test: reward average, success rate; final averages) for our runs,
+    each algorithm's paper numbers in the column next to ours. Test i = the group's i-th seed.
+    """
+    results = load_results(spec, groups, threshold)
+    header = ['Test', 'Metric']
+    for name in groups:
+        label = _label(name, results[name])
+        header += ['%s (ours)' % label, '%s (paper)' % PAPER_TABLE2.get(name, {}).get(
+            'label', label)]
+    n_tests = max([len(PAPER_TABLE2.get(n, {}).get('reward', ())) for n in groups]
+                  + [len(r.group.seeds) for r in results.values() if r is not None] + [0])
+    rows = []
+    for i in range(n_tests):
+        for metric, title, suffix in (('reward_average', 'Reward average', ''),
+                                      ('success_rate', 'Success rate', ' %')):
+            row = [str(i + 1), title]
+            for name in groups:
+                row.append(_our_cell(results[name], i, metric, suffix))
+                paper = PAPER_TABLE2.get(name, {}).get(metric.split('_')[0], ())
+                row.append(_fmt(paper[i], 2, suffix) if i < len(paper) else DASH)
+            rows.append(row)
+    for metric, title, suffix in (('reward_average', 'Reward average', ''),
+                                  ('success_rate', 'Success rate', ' %')):
+        row = ['Final', title]
+        for name in groups:
+            res = results[name]
+            values = res.values(metric) if res is not None else []
+            cell = _fmt(float(np.mean(values)), 2, suffix) if values else 'missing'
+            if values and len(values) < len(res.group.seeds):
+                cell += ' (n=%d of %d)' % (len(values), len(res.group.seeds))
+            row.append(cell)
+            paper = PAPER_TABLE2.get(name, {}).get(metric.split('_')[0] + '_final')
+            row.append(_fmt(paper, 2, suffix) if paper is not None else DASH)
+        rows.append(row)
+    lines = [_table(header, rows), '']
+    seeds = ['%s: %s' % (name, ', '.join(str(s) for s in results[name].group.seeds))
+             for name in groups if results[name] is not None]
+    if seeds:
+        lines.append('Test i is the i-th seed of each group (%s). Reward average: mean '
+                     'return over all training episodes; success rate: %% of training '
+                     'episodes that reached the last target.' % '; '.join(seeds))
+    lines.append('The paper prints final success rates of 22.66 %% (s_{k+1}) and 15.26 %% '
+                 '(s_{k+2}); the means of its five tests are %.2f %% and %.2f %%.'
+                 % (np.mean(PAPER_TABLE2['ekf_dqn_p1']['success']),
+                    np.mean(PAPER_TABLE2['ekf_dqn_p2']['success'])))
+    missing = _missing_lines(results)
+    if missing:
+        lines += ['', 'Missing runs (not in the averages):'] + missing
+    return '\n'.join(lines) + '\n'
+
+
+def _our_cell(res, i, metric, suffix):
+    if res is None:
+        return 'missing'
+    if i >= len(res.group.seeds):
+        return DASH
+    run = res.run_for_seed(res.group.seeds[i])
+    return 'missing' if run is None else _fmt(getattr(run, metric), 2, suffix)
+
+
+# --------------------------------------------------------------------------- comparison
+
+def _summary_stats(values, n_resamples, seed):
+    if not values:
+        return {'n': 0, 'mean': None, 't_ci95_half': None, 'bootstrap_ci95': None}
+    mean, half = mean_ci95(values)
+    boot = bootstrap_ci(values, n_resamples=n_resamples, seed=seed) if len(values) >= 2 else None
+    return {'n': len(values), 'mean': mean, 't_ci95_half': half if math.isfinite(half) else None,
+            'bootstrap_ci95': None if boot is None else [boot.low, boot.high],
+            'values': list(values)}
+
+
+def _test_dict(result):
+    return {'t': result.t, 'p': result.p, 'dof': result.dof}
+
+
+def compare(treatment, baseline, n_resamples=10000, seed=0):
+    """Student's and Welch's t (two-sided and one-sided 'treatment > baseline'), the
+    difference of means and its bootstrap 95 % interval; t > 0 when treatment is higher."""
+    treatment, baseline = list(treatment), list(baseline)
+    out = {'n_treatment': len(treatment), 'n_baseline': len(baseline)}
+    if len(treatment) < 2 or len(baseline) < 2:
+        out['skipped'] = 'needs >= 2 finished runs per group (have %d and %d)' % (
+            len(treatment), len(baseline))
+        return out
+    diff = bootstrap_diff_ci(treatment, baseline, n_resamples=n_resamples, seed=seed)
+    out['difference'] = diff.estimate
+    out['difference_bootstrap_ci95'] = [diff.low, diff.high]
+    for name, test in (('student', student_t_test), ('welch', welch_t_test)):
+        two = test(treatment, baseline, alternative='two-sided')
+        one = test(treatment, baseline, alternative='greater')
+        out[name] = {'t': two.t, 'dof': two.dof, 'p_two_sided': two.p,
+                     'p_one_sided': one.p}
+    return out
+
+
+def comparison_data(spec, baseline=BASELINE, treatments=TREATMENTS, n_resamples=10000,
+                    seed=0, threshold=MA20_THRESHOLD):
+    """EKF-DQN vs DQN from our runs, as a JSON-ready dict (see comparison_markdown)."""
+    names = (baseline,) + tuple(treatments)
+    results = load_results(spec, names, threshold)
+    groups = {}
+    for name in names:
+        res = results[name]
+        if res is None:
+            groups[name] = {'label': _label(name, None), 'in_spec': False}
+            continue
+        groups[name] = {
+            'label': res.label, 'in_spec': True, 'finished': len(res.runs),
+            'planned': len(res.group.seeds),
+            'success_rate': _summary_stats(res.values('success_rate'), n_resamples, seed),
+            'reward_average': _summary_stats(res.values('reward_average'), n_resamples, seed),
+            'greedy_success_rate': _summary_stats(res.values('greedy_success_rate'),
+                                                  n_resamples, seed),
+            'first_ma20_episode': {str(r.seed): r.first_ma20_episode for r in res.runs},
+            'greedy_success_per_seed': {str(r.seed): r.greedy_success_rate for r in res.runs},
+            'missing': [m.to_dict() for m in res.missing]}
+    tests = []
+    base = results[baseline]
+    for name in treatments:
+        res = results[name]
+        for metric, _ in METRICS:
+            entry = {'treatment': name, 'baseline': baseline, 'metric': metric}
+            if res is None or base is None:
+                entry['skipped'] = 'group missing from the spec'
+            else:
+                entry.update(compare(res.values(metric), base.values(metric), n_resamples,
+                                     seed))
+            tests.append(entry)
+    paper = paper_t_test()
+    ours = None
+    if base is not None and results.get('ekf_dqn_p1') is not None:
+        a, b = base.values('reward_average'), results['ekf_dqn_p1'].values('reward_average')
+        if len(a) >= 2 and len(b) >= 2:
+            ours = _test_dict(student_t_test(a, b))
+    return {'threshold_ma20': threshold, 'n_resamples': n_resamples, 'bootstrap_seed': seed,
+            'groups': groups, 'tests': tests,
+            'paper_t_test': {'description': PAPER_T_TEST_DESCRIPTION, 'paper_t': PAPER_T,
+                             'paper_p': PAPER_P, 'recomputed': _test_dict(paper),
+                             'same_test_on_our_runs': ours,
+                             'candidates': paper_t_test_candidates()[:5]}}
+
+
+def comparison_markdown(spec, baseline=BASELINE, treatments=TREATMENTS, n_resamples=10000,
+                        seed=0, threshold=MA20_THRESHOLD):
+    """EKF-DQN (p1, p2) vs DQN on our runs: t-tests, bootstrap intervals, episodes to
+    MA20 >= threshold, greedy success; then the paper's own test recomputed."""
+    data = comparison_data(spec, baseline, treatments, n_resamples, seed, threshold)
+    groups = data['groups']
+    lines = ['### Per group (finished runs)', '']
+    rows = []
+    for name, g in groups.items():
+        if not g['in_spec']:
+            rows.append([g['label'], 'missing'] + [DASH] * 5)
+            continue
+        row = [g['label'], '%d of %d' % (g['finished'], g['planned'])]
+        for metric in ('success_rate', 'reward_average'):
+            stats = g[metric]
+            row += [_fmt_mean_ci(stats.get('values', [])), _fmt_interval(stats['bootstrap_ci95'])]
+        row.append(_fmt_mean_ci(g['greedy_success_rate'].get('values', [])))
+        rows.append(row)
+    lines.append(_table(['Group', 'Runs', 'Success rate % (mean ± 95 % t-CI)',
+                         'bootstrap 95 % CI', 'Reward average (mean ± 95 % t-CI)',
+                         'bootstrap 95 % CI', 'Greedy success % (mean ± 95 % t-CI)'], rows))
+    lines += ['', '### t-tests and the difference of means', '',
+              't > 0 when EKF-DQN is higher (the paper puts DQN first, so its t is negative). '
+              'One-sided p: alternative "EKF-DQN > DQN". Δ: EKF-DQN mean minus DQN mean, with '
+              'a %d-resample percentile bootstrap 95 %% interval (seed %d).'
+              % (n_resamples, seed), '']
+    rows = []
+    for test in data['tests']:
+        label = '%s vs %s' % (groups[test['treatment']]['label'],
+                              groups[test['baseline']]['label'])
+        metric = dict(METRICS)[test['metric']]
+        if 'skipped' in test:
+            rows.append([label, metric, 'missing: %s' % test['skipped']] + [DASH] * 8)
+            continue
+        s, w = test['student'], test['welch']
+        rows.append([label, metric, _fmt(test['difference']),
+                     _fmt_interval(test['difference_bootstrap_ci95']),
+                     _fmt(s['t'], 3), _fmt_p(s['p_two_sided']), _fmt_p(s['p_one_sided']),
+                     _fmt(w['t'], 3), _fmt(w['dof'], 1), _fmt_p(w['p_two_sided']),
+                     _fmt_p(w['p_one_sided'])])
+    lines.append(_table(['Comparison', 'Metric', 'Δ mean', 'bootstrap 95 % CI of Δ',
+                         'Student t', 'p (two-sided)', 'p (one-sided)', 'Welch t', 'Welch df',
+                         'p (two-sided)', 'p (one-sided)'], rows))
+    lines += ['', '### Episodes until MA20 >= %g' % threshold, '']
+    rows = []
+    for name, g in groups.items():
+        if not g['in_spec']:
+            rows.append([g['label'], 'missing', DASH])
+            continue
+        per_seed = g['first_ma20_episode']
+        reached = [e for e in per_seed.values() if e is not None]
+        rows.append([g['label'], ', '.join('seed %s: %s' % (s, DASH if e is None else e)
+                                           for s, e in per_seed.items()) or 'missing',
+                     '%d of %d runs' % (len(reached), len(per_seed))])
+    lines.append(_table(['Group', 'First episode with MA20 >= %g' % threshold, 'Reached'],
+                        rows))
+    lines += ['', '### Greedy success of each final model (epsilon = 0)', '']
+    rows = []
+    for name, g in groups.items():
+        if not g['in_spec']:
+            rows.append([g['label'], 'missing', DASH])
+            continue
+        per_seed = g['greedy_success_per_seed']
+        rows.append([g['label'],
+                     ', '.join('seed %s: %s' % (s, 'not evaluated' if v is None
+                                                else _fmt(v, 1, ' %'))
+                               for s, v in per_seed.items()) or 'missing',
+                     _fmt_mean_ci(g['greedy_success_rate'].get('values', []), 1)])
+    lines.append(_table(['Group', 'Greedy success per seed', 'mean ± 95 % t-CI'], rows))
+    lines += ['', "### The paper's t-test", '', paper_test_sentence(data['paper_t_test'])]
+    missing = []
+    for name, g in groups.items():
+        if not g['in_spec']:
+            missing.append('- %s: missing (no such group in the spec)' % name)
+        missing += missing_lines(name, g.get('missing', []))
+    if missing:
+        lines += ['', 'Missing runs (left out above):'] + missing
+    return '\n'.join(lines) + '\n'
+
+
+def paper_test_sentence(paper):
+    """A paragraph naming the paper's test, its recomputed values and the same test on ours."""
+    rec = paper['recomputed']
+    text = ('The paper reports t = %.3f, p = %.4f. It is reproduced by %s Recomputed from '
+            'Table 2: t = %.4f, p = %.5f (df = %d).'
+            % (paper['paper_t'], paper['paper_p'], PAPER_T_TEST_DESCRIPTION, rec['t'],
+               rec['p'], rec['dof']))
+    ours = paper['same_test_on_our_runs']
+    if ours is None:
+        text += ' The same test on our runs: missing (needs >= 2 finished runs of each).'
+    else:
+        text += (' The same test (DQN vs EKF-DQN s_{k+1}, reward average, Student, '
+                 'two-sided) on our runs: t = %.3f, p = %s.' % (ours['t'], _fmt_p(ours['p'])))
+    return text
+
+
+# --------------------------------------------------------------------------- study table
+
+def study_data(spec, threshold=MA20_THRESHOLD):
+    rows = []
+    for group in spec.groups:
+        res = load_group_results(spec, group, threshold)
+        walls = res.values('wall_s')
+        rows.append({
+            'name': group.name, 'label': group.label, 'change': group.change,
+            'config': config_text(group), 'seeds': list(group.seeds), 'finished': len(res.runs),
+            'success_rate': {str(r.seed): r.success_rate for r in res.runs},
+            'greedy_success_rate': {str(r.seed): r.greedy_success_rate for r in res.runs},
+            'reward_average': {str(r.seed): r.reward_average for r in res.runs},
+            'first_ma20_episode': {str(r.seed): r.first_ma20_episode for r in res.runs},
+            'mean_wall_s': float(np.mean(walls)) if walls else None,
+            'missing': [m.to_dict() for m in res.missing]})
+    return rows
+
+
+def config_text(group):
+    text = 'config/learner/%s.yaml + task %s' % (group.algo, group.task)
+    return text + (' + world %s' % group.world if group.world else '')
+
+
+def _mean_and_seeds(per_seed, digits=1, suffix=''):
+    values = [v for v in per_seed.values() if v is not None]
+    if not per_seed:
+        return 'missing'
+    mean = _fmt(float(np.mean(values)), digits, suffix) if values else DASH
+    return '%s (%s)' % (mean, ', '.join(_fmt(v, digits) if v is not None else DASH
+                                        for v in per_seed.values()))
+
+
+def study_markdown(spec, threshold=MA20_THRESHOLD):
+    """One row per group of the spec: change, config, seeds, training and greedy success,
+    reward average, first episode with MA20 >= threshold per seed, mean wall time per run."""
+    rows = []
+    missing = []
+    for g in study_data(spec, threshold):
+        rows.append([g['label'], g['change'] or DASH, g['config'],
+                     '%d of %d' % (g['finished'], len(g['seeds'])),
+                     _mean_and_seeds(g['success_rate'], 1, ' %'),
+                     _mean_and_seeds(g['greedy_success_rate'], 1, ' %'),
+                     _mean_and_seeds(g['reward_average'], 2),
+                     ', '.join(DASH if e is None else str(e)
+                               for e in g['first_ma20_episode'].values()) or 'missing',
+                     _fmt(g['mean_wall_s'], 0)])
+        missing += missing_lines(g['name'], g['missing'])
+    lines = [_table(['Group', 'Change', 'Config', 'Seeds finished',
+                     'Training success % (mean; per seed)', 'Greedy success % (mean; per seed)',
+                     'Reward average (mean; per seed)', 'Episode MA20 first >= %g (per seed)'
+                     % threshold, 'Wall time per run (mean s)'], rows), '',
+             'Per-seed values are in the spec\'s seed order, finished runs only; %s: the '
+             'moving average never reached %g, or no greedy evaluation.' % (DASH, threshold)]
+    if missing:
+        lines += ['', 'Missing runs:'] + missing
+    return '\n'.join(lines) + '\n'
+
+
+# --------------------------------------------------------------------------- figures
+
+def representative_run(results):
+    """The run with the median reward average (the lower one of the middle two), or None."""
+    if results is None or not results.runs:
+        return None
+    ordered = sorted(results.runs, key=lambda r: (r.reward_average, r.seed))
+    return ordered[(len(ordered) - 1) // 2]
+
+
+def successful_greedy_episode(run_dir):
+    """(episode, [(x, y)], [(gps_x, gps_y)]) of the first successful greedy episode, or None."""
+    episodes = read_csv_rows(os.path.join(run_dir, 'eval_episodes.csv'))
+    wins = [int(row['episode']) for row in episodes if _float(row['success']) == 1.0]
+    if not wins:
+        return None
+    rows = [row for row in read_csv_rows(os.path.join(run_dir, 'eval_trajectory.csv'))
+            if int(row['episode']) == wins[0]]
+    if not rows:
+        return None
+    rows.sort(key=lambda row: int(row['step']))
+    xy = [(_float(r['x']), _float(r['y'])) for r in rows]
+    gps = [(_float(r['gps_x']), _float(r['gps_y'])) for r in rows]
+    gps = [p for p in gps if all(math.isfinite(c) for c in p)]
+    return wins[0], xy, gps
+
+
+def load_world(path):
+    """The world file's dict, or None when it is missing or unreadable."""
+    try:
+        with open(path) as stream:
+            world = yaml.safe_load(stream)
+    except (OSError, yaml.YAMLError):
+        return None
+    return world if isinstance(world, dict) else None
+
+
+FIGURES = ('fig9_ekf_dqn_p1.png', 'fig10_ma20.png', 'fig11_qlearning.png',
+           'fig12_trajectory.png')
+
+
+def write_figures(spec, out_dir, worlds_dir, threshold=MA20_THRESHOLD):
+    """Figures 9-12 into out_dir; {file name: {'path', 'caption'} or {'missing': reason}}."""
+    os.makedirs(out_dir, exist_ok=True)
+    results = load_results(spec, ('qlearning',) + TABLE2_GROUPS, threshold)
+    figures = {}
+
+    run = representative_run(results['ekf_dqn_p1'])
+    name = FIGURES[0]
+    if run is None:
+        figures[name] = {'missing': 'no finished ekf_dqn_p1 run'}
+    else:
+        plots.plot_scores(run.returns, os.path.join(out_dir, name),
+                          title='%s, seed %d: score per episode'
+                          % (results['ekf_dqn_p1'].label, run.seed))
+        figures[name] = {'caption': 'Figure 9: score per episode and MA20 of %s seed %d (the '
+                         'run with the median reward average, %.2f).'
+                         % (results['ekf_dqn_p1'].label, run.seed, run.reward_average)}
+
+    name = FIGURES[1]
+    curves = {results[n].label: [r.returns for r in results[n].runs]
+              for n in TABLE2_GROUPS if results[n] is not None and results[n].runs}
+    if not curves:
+        figures[name] = {'missing': 'no finished DQN / EKF-DQN run'}
+    else:
+        plots.plot_seed_bands(curves, os.path.join(out_dir, name),
+                              title='Moving average (MA20) of the score')
+        absent = [n for n in TABLE2_GROUPS if results[n] is None or not results[n].runs]
+        figures[name] = {'caption': 'Figure 10: MA20 of the score, mean over seeds, band = '
+                         'min-max over seeds (%s).' % ', '.join(
+                             '%s: %d seeds' % (label, len(c)) for label, c in curves.items())
+                         + (' Missing: %s.' % ', '.join(absent) if absent else '')}
+
+    name = FIGURES[2]
+    q = results['qlearning']
+    if q is None or not q.runs:
+        figures[name] = {'missing': 'no finished qlearning run'}
+    else:
+        plots.plot_mean_scores([r.returns for r in q.runs], os.path.join(out_dir, name),
+                               title='%s: score per episode' % q.label)
+        figures[name] = {'caption': 'Figure 11: %s score per episode, mean over %d seeds, '
+                         'and its MA20.' % (q.label, len(q.runs))}
+
+    name = FIGURES[3]
+    figures[name] = {'missing': 'no successful greedy episode in any finished run'}
+    for group_name in ('ekf_dqn_p1', 'ekf_dqn_p2', 'dqn', 'qlearning'):
+        res = results[group_name]
+        found = None
+        for run in (res.runs if res is not None else []):
+            found = successful_greedy_episode(run.run_dir)
+            if found is not None:
+                break
+        if found is None:
+            continue
+        episode, xy, gps = found
+        world_name = res.group.world or DEFAULT_WORLD
+        world = load_world(os.path.join(worlds_dir, world_name + '.yaml'))
+        plots.plot_trajectory(world or {}, xy, gps, os.path.join(out_dir, name),
+                              title='%s seed %d, greedy episode %d' % (res.label, run.seed,
+                                                                       episode + 1))
+        figures[name] = {'caption': 'Figure 12: greedy episode %d (successful) of %s seed %d '
+                         'over the world %s: state-source path (line) and GPS fixes (dots).'
+                         % (episode + 1, res.label, run.seed, world_name)
+                         + ('' if world else ' World file missing: map not drawn.')}
+        break
+    for name, entry in figures.items():
+        if 'caption' in entry:
+            entry['path'] = os.path.join(out_dir, name)
+    return figures
+
+
+# --------------------------------------------------------------------------- the report
+
+def sweep_markdown(sweep):
+    if not sweep:
+        return 'Sweep record (sweep.json): missing.'
+    rows = [['Command', '`%s`' % sweep.get('command', DASH)],
+            ['Started', sweep.get('started', DASH)], ['Finished', sweep.get('finished', DASH)],
+            ['Wall time', _duration(sweep.get('wall_s'))],
+            ['Runs (jobs)', sweep.get('jobs', DASH)], ['Cores', sweep.get('cores', DASH)]]
+    return _table(['Sweep', ''], rows)
+
+
+def _duration(seconds):
+    if not isinstance(seconds, (int, float)) or not math.isfinite(seconds):
+        return DASH
+    return '%.0f s (%.2f h)' % (seconds, seconds / 3600.0)
+
+
+def reproduce_markdown(spec, sweep=None, figures=None, n_resamples=10000, seed=0):
+    """The whole reproduce.md: title, sweep record, Table 2, comparison, figure links."""
+    lines = ['# Reproducing Table 2 and Figures 9-12', '',
+             'Spec: `%s`.%s' % (os.path.basename(spec.path),
+                                ' ' + spec.description if spec.description else ''), '',
+             sweep_markdown(sweep), '', '## Table 2', '', table2_markdown(spec),
+             '## EKF-DQN vs DQN', '',
+             comparison_markdown(spec, n_resamples=n_resamples, seed=seed), '## Figures', '']
+    for name, entry in (figures or {}).items():
+        if 'missing' in entry:
+            lines.append('- %s: missing (%s)' % (name, entry['missing']))
+        else:
+            lines += ['%s' % entry['caption'], '', '![%s](%s)' % (name, name), '']
+    return '\n'.join(lines).rstrip('\n') + '\n'
+
+
+def report_data(spec, sweep=None, figures=None, n_resamples=10000, seed=0):
+    """Every number of reproduce.md (table2.json)."""
+    return {'spec': spec.path, 'sweep': sweep, 'table2': table2_data(spec),
+            'comparison': comparison_data(spec, n_resamples=n_resamples, seed=seed),
+            'paper': PAPER_TABLE2, 'figures': figures or {}}
