@@ -21,8 +21,9 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402
 from ekf_dqn_learning.experiments import load_spec, read_json  # noqa: E402
 from ekf_dqn_learning.metrics import json_safe  # noqa: E402
-from ekf_dqn_learning.paper_results import (finished_run_count, report_data,  # noqa: E402
-                                            reproduce_markdown, write_figures)
+from ekf_dqn_learning.paper_figures import write_figures  # noqa: E402
+from ekf_dqn_learning.paper_report import report_data, reproduce_markdown  # noqa: E402
+from ekf_dqn_learning.run_results import finished_run_count  # noqa: E402
 
 
 def write_text(path, text):

@@ -17,7 +17,8 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402
 from ekf_dqn_learning.experiments import load_spec  # noqa: E402
-from ekf_dqn_learning.paper_results import finished_run_count, study_markdown  # noqa: E402
+from ekf_dqn_learning.paper_report import study_markdown  # noqa: E402
+from ekf_dqn_learning.run_results import finished_run_count  # noqa: E402
 
 
 def main(argv=None):

@@ -1,196 +1,25 @@
-"""The paper's Table 2, its statistics and the learning-study table, from a sweep's run folders.
-
-A sweep (experiments.py) leaves one folder per (group, seed). This module reads the finished
-ones (summary.json status 'completed'), reports the others as missing, and turns them into
-markdown and JSON-ready dicts: Table 2 next to the paper's numbers, EKF-DQN vs DQN tests and
-intervals, the study table, and Figures 9-12 (write_figures). ROS-free.
-
-Units: success rates in % (0..100), returns in the reward's units, episodes 1-based.
+"""Writes the paper's Table 2, the EKF-DQN vs DQN statistics and the study table as text.
+From the runs read by run_results it builds markdown and JSON-ready dicts: Table 2 in the
+paper's layout next to the paper's numbers (table2_*), Student's and Welch's t-tests and
+bootstrap intervals of EKF-DQN vs DQN with the paper's own t-test recomputed (comparison_*),
+one row per spec group for a learning study (study_*), and the whole reproduce.md and its
+table2.json (reproduce_markdown, report_data). Units: success rates in % (0..100), returns in
+the reward's units, episodes 1-based. ROS-free.
 """
 
-import csv
 import math
 import os
-from dataclasses import dataclass, field
-from typing import List, Optional
 
 import numpy as np
-import yaml
 
-from . import plots
-from .experiments import Group, read_json
-from .metrics import MOVING_AVERAGE_WINDOW, moving_average
+from .run_results import (BASELINE, MA20_THRESHOLD, TABLE2_GROUPS, TREATMENTS,
+                          load_group_results, load_results)
 from .stats import (PAPER_P, PAPER_T, PAPER_T_TEST_DESCRIPTION, PAPER_TABLE2, bootstrap_ci,
                     bootstrap_diff_ci, mean_ci95, paper_t_test, paper_t_test_candidates,
                     student_t_test, welch_t_test)
 
-MA20_THRESHOLD = 7.0
-TABLE2_GROUPS = ('dqn', 'ekf_dqn_p1', 'ekf_dqn_p2')
-BASELINE = 'dqn'
-TREATMENTS = ('ekf_dqn_p1', 'ekf_dqn_p2')
 METRICS = (('success_rate', 'success rate (%)'), ('reward_average', 'reward average'))
-DEFAULT_WORLD = 'track'   # launch/navigation.launch's default world
 DASH = '—'
-
-
-# --------------------------------------------------------------------------- run folders
-
-@dataclass
-class RunResult:
-    """One finished run: its training metrics (Table 2's) and its greedy evaluation."""
-
-    group: str
-    seed: int
-    run_dir: str
-    episodes: int
-    success_rate: float                   # % of training episodes that were successes
-    reward_average: float                 # mean return over all training episodes
-    final_ma20: float                     # MA20 of the return after the last episode
-    best_return: float
-    first_ma20_episode: Optional[int]     # first episode (1-based) with MA20 >= threshold
-    greedy_success_rate: Optional[float]  # % (epsilon = 0 evaluation), None: not evaluated
-    greedy_mean_return: Optional[float]
-    greedy_episodes: Optional[int]
-    wall_s: float                         # learner wall seconds of the training episodes
-    returns: List[float] = field(default_factory=list, repr=False)
-
-    def to_dict(self):
-        return {k: v for k, v in self.__dict__.items() if k != 'returns'}
-
-
-@dataclass
-class MissingRun:
-    group: str
-    seed: int
-    run_dir: str
-    reason: str
-
-    def to_dict(self):
-        return dict(self.__dict__)
-
-
-@dataclass
-class GroupResults:
-    group: Group
-    runs: List[RunResult]        # finished runs, in the spec's seed order
-    missing: List[MissingRun]
-
-    @property
-    def name(self):
-        return self.group.name
-
-    @property
-    def label(self):
-        return self.group.label
-
-    def values(self, attribute):
-        """The finished runs' `attribute`, None values left out."""
-        return [getattr(r, attribute) for r in self.runs if getattr(r, attribute) is not None]
-
-    def run_for_seed(self, seed):
-        for run in self.runs:
-            if run.seed == seed:
-                return run
-        return None
-
-    def missing_for_seed(self, seed):
-        for run in self.missing:
-            if run.seed == seed:
-                return run
-        return None
-
-
-def read_csv_rows(path):
-    """A CSV as a list of dicts, [] when the file is missing."""
-    try:
-        with open(path, newline='') as stream:
-            return list(csv.DictReader(stream))
-    except FileNotFoundError:
-        return []
-
-
-def first_episode_at_or_above(returns, threshold=MA20_THRESHOLD, window=MOVING_AVERAGE_WINDOW):
-    """First episode (1-based) whose trailing `window`-episode average is >= threshold, else None.
-
-    Only full windows count (episode >= window): the shorter averages of Figure 9's first
-    episodes would let one lucky early episode pass the bar.
-    """
-    ma = moving_average(returns, window)
-    hits = np.nonzero(ma[window - 1:] >= threshold)[0]
-    return int(hits[0]) + window if hits.size else None
-
-
-def _float(value):
-    try:
-        return float(value)
-    except (TypeError, ValueError):
-        return float('nan')
-
-
-def _opt_float(value):
-    if value is None:
-        return None
-    value = _float(value)
-    return value if math.isfinite(value) else None
-
-
-def load_run(group_name, seed, run_dir, threshold=MA20_THRESHOLD):
-    """RunResult of a finished run folder, or MissingRun saying why it does not count."""
-    def missing(reason):
-        return MissingRun(group_name, seed, run_dir, reason)
-
-    if not os.path.isdir(run_dir):
-        return missing('no run folder')
-    summary = read_json(os.path.join(run_dir, 'summary.json'))
-    if summary is None:
-        return missing('not finished (no readable summary.json)')
-    if summary.get('status') != 'completed':
-        return missing('not finished (status %s)' % summary.get('status'))
-    rows = read_csv_rows(os.path.join(run_dir, 'episodes.csv'))
-    if not rows:
-        return missing('completed but episodes.csv is missing or empty')
-    returns = [_float(row['return']) for row in rows]
-    successes = [_float(row['success']) for row in rows]
-    wall = summary.get('wall_s')
-    if wall is None:
-        wall = sum(_float(row.get('wall_s')) for row in rows)
-    evaluation = read_json(os.path.join(run_dir, 'eval_summary.json'))
-    greedy_rate = greedy_return = greedy_episodes = None
-    if evaluation is not None and evaluation.get('episodes'):
-        rate = _opt_float(evaluation.get('success_rate'))
-        greedy_rate = None if rate is None else 100.0 * rate
-        greedy_return = _opt_float(evaluation.get('mean_return'))
-        greedy_episodes = int(evaluation['episodes'])
-    return RunResult(
-        group=group_name, seed=seed, run_dir=run_dir, episodes=len(rows),
-        success_rate=100.0 * float(np.mean(successes)),
-        reward_average=float(np.mean(returns)),
-        final_ma20=float(moving_average(returns)[-1]), best_return=float(np.max(returns)),
-        first_ma20_episode=first_episode_at_or_above(returns, threshold),
-        greedy_success_rate=greedy_rate, greedy_mean_return=greedy_return,
-        greedy_episodes=greedy_episodes, wall_s=float(wall), returns=returns)
-
-
-def load_group_results(spec, group, threshold=MA20_THRESHOLD):
-    """GroupResults of `group` (a Group or its name): finished runs and the missing ones."""
-    if not isinstance(group, Group):
-        group = spec.group(group)
-    runs, missing = [], []
-    for job in spec.jobs([group.name]):
-        result = load_run(group.name, job.seed, job.run_dir, threshold)
-        (runs if isinstance(result, RunResult) else missing).append(result)
-    return GroupResults(group, runs, missing)
-
-
-def load_results(spec, names, threshold=MA20_THRESHOLD):
-    """{name: GroupResults or None (no such group in the spec)}."""
-    names_in_spec = {g.name for g in spec.groups}
-    return {name: (load_group_results(spec, name, threshold) if name in names_in_spec else None)
-            for name in names}
-
-
-def finished_run_count(spec):
-    return sum(len(load_group_results(spec, g).runs) for g in spec.groups)
 
 
 # --------------------------------------------------------------------------- formatting
@@ -573,117 +402,6 @@ def study_markdown(spec, threshold=MA20_THRESHOLD):
     if missing:
         lines += ['', 'Missing runs:'] + missing
     return '\n'.join(lines) + '\n'
-
-
-# --------------------------------------------------------------------------- figures
-
-def representative_run(results):
-    """The run with the median reward average (the lower one of the middle two), or None."""
-    if results is None or not results.runs:
-        return None
-    ordered = sorted(results.runs, key=lambda r: (r.reward_average, r.seed))
-    return ordered[(len(ordered) - 1) // 2]
-
-
-def successful_greedy_episode(run_dir):
-    """(episode, [(x, y)], [(gps_x, gps_y)]) of the first successful greedy episode, or None."""
-    episodes = read_csv_rows(os.path.join(run_dir, 'eval_episodes.csv'))
-    wins = [int(row['episode']) for row in episodes if _float(row['success']) == 1.0]
-    if not wins:
-        return None
-    rows = [row for row in read_csv_rows(os.path.join(run_dir, 'eval_trajectory.csv'))
-            if int(row['episode']) == wins[0]]
-    if not rows:
-        return None
-    rows.sort(key=lambda row: int(row['step']))
-    xy = [(_float(r['x']), _float(r['y'])) for r in rows]
-    gps = [(_float(r['gps_x']), _float(r['gps_y'])) for r in rows]
-    gps = [p for p in gps if all(math.isfinite(c) for c in p)]
-    return wins[0], xy, gps
-
-
-def load_world(path):
-    """The world file's dict, or None when it is missing or unreadable."""
-    try:
-        with open(path) as stream:
-            world = yaml.safe_load(stream)
-    except (OSError, yaml.YAMLError):
-        return None
-    return world if isinstance(world, dict) else None
-
-
-FIGURES = ('fig9_ekf_dqn_p1.png', 'fig10_ma20.png', 'fig11_qlearning.png',
-           'fig12_trajectory.png')
-
-
-def write_figures(spec, out_dir, worlds_dir, threshold=MA20_THRESHOLD):
-    """Figures 9-12 into out_dir; {file name: {'path', 'caption'} or {'missing': reason}}."""
-    os.makedirs(out_dir, exist_ok=True)
-    results = load_results(spec, ('qlearning',) + TABLE2_GROUPS, threshold)
-    figures = {}
-
-    run = representative_run(results['ekf_dqn_p1'])
-    name = FIGURES[0]
-    if run is None:
-        figures[name] = {'missing': 'no finished ekf_dqn_p1 run'}
-    else:
-        plots.plot_scores(run.returns, os.path.join(out_dir, name),
-                          title='%s, seed %d: score per episode'
-                          % (results['ekf_dqn_p1'].label, run.seed))
-        figures[name] = {'caption': 'Figure 9: score per episode and MA20 of %s seed %d (the '
-                         'run with the median reward average, %.2f).'
-                         % (results['ekf_dqn_p1'].label, run.seed, run.reward_average)}
-
-    name = FIGURES[1]
-    curves = {results[n].label: [r.returns for r in results[n].runs]
-              for n in TABLE2_GROUPS if results[n] is not None and results[n].runs}
-    if not curves:
-        figures[name] = {'missing': 'no finished DQN / EKF-DQN run'}
-    else:
-        plots.plot_seed_bands(curves, os.path.join(out_dir, name),
-                              title='Moving average (MA20) of the score')
-        absent = [n for n in TABLE2_GROUPS if results[n] is None or not results[n].runs]
-        figures[name] = {'caption': 'Figure 10: MA20 of the score, mean over seeds, band = '
-                         'min-max over seeds (%s).' % ', '.join(
-                             '%s: %d seeds' % (label, len(c)) for label, c in curves.items())
-                         + (' Missing: %s.' % ', '.join(absent) if absent else '')}
-
-    name = FIGURES[2]
-    q = results['qlearning']
-    if q is None or not q.runs:
-        figures[name] = {'missing': 'no finished qlearning run'}
-    else:
-        plots.plot_mean_scores([r.returns for r in q.runs], os.path.join(out_dir, name),
-                               title='%s: score per episode' % q.label)
-        figures[name] = {'caption': 'Figure 11: %s score per episode, mean over %d seeds, '
-                         'and its MA20.' % (q.label, len(q.runs))}
-
-    name = FIGURES[3]
-    figures[name] = {'missing': 'no successful greedy episode in any finished run'}
-    for group_name in ('ekf_dqn_p1', 'ekf_dqn_p2', 'dqn', 'qlearning'):
-        res = results[group_name]
-        found = None
-        for run in (res.runs if res is not None else []):
-            found = successful_greedy_episode(run.run_dir)
-            if found is not None:
-                break
-        if found is None:
-            continue
-        episode, xy, gps = found
-        world_name = res.group.world or DEFAULT_WORLD
-        world = load_world(os.path.join(worlds_dir, world_name + '.yaml'))
-        plots.plot_trajectory(world or {}, xy, gps, os.path.join(out_dir, name),
-                              title='%s seed %d, greedy episode %d' % (res.label, run.seed,
-                                                                       episode + 1))
-        figures[name] = {'caption': 'Figure 12: greedy episode %d (successful) of %s seed %d '
-                         'over the world %s: state-source path (line) and GPS fixes (dots).'
-                         % (episode + 1, res.label, run.seed, world_name)
-                         + ('' if world else ' World file missing: map not drawn.')}
-        break
-    for name, entry in figures.items():
-        if 'caption' in entry:
-            entry['path'] = os.path.join(out_dir, name)
-    return figures
 
 
 # --------------------------------------------------------------------------- the report
