@@ -15,7 +15,7 @@ EPISODES ?=
 RUN ?=
 RECORD ?=
 
-.PHONY: deps build test run study reproduce bench lint clean
+.PHONY: deps build test run study reproduce reproduce-paper bench lint clean
 
 deps:
 	scripts/install_deps.sh
@@ -37,6 +37,10 @@ study: build
 
 reproduce: build
 	scripts/sweep.sh config/experiments/reproduce.yaml $(N) reproduce_report.py
+
+# The same experiment with the paper's literal configurations (docs/results/paper_config/).
+reproduce-paper: build
+	scripts/sweep.sh config/experiments/reproduce_paper.yaml $(N) reproduce_report.py
 
 bench: build
 	scripts/bench.sh

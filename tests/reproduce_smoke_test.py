@@ -10,8 +10,11 @@ import subprocess
 import sys
 
 import pytest
+import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+with open(os.path.join(ROOT, 'config', 'worlds', 'track.yaml')) as _world:
+    WORLD_TARGETS = [t['center'] for t in yaml.safe_load(_world)['targets']]
 SPEC = """runs_root: {runs}
 results: {results}
 eval_episodes: 2
@@ -49,6 +52,10 @@ def test_every_run_trains_and_evaluates_in_parallel(sweep):
         assert summary['status'] == 'completed' and summary['episodes'] == 3
         assert evaluation['episodes'] == 2 and evaluation['greedy']
         assert (folder / 'eval_trajectory.csv').stat().st_size > 0
+        # The learner takes the target positions from the world the simulator loads.
+        config = yaml.safe_load((folder / 'config.yaml').read_text())
+        assert config['features']['target_centres'] == WORLD_TARGETS
+        assert config['run']['randomize_start'] and config['features']['target_relative']
     record = json.loads((tmp / 'runs' / 'sweep.json').read_text())
     assert record['runs'] == 4 and record['jobs'] == 2 and record['wall_s'] > 0
 
