@@ -22,6 +22,12 @@ def main(folder):
         summary['timeouts']))
     print('speed:           %.0f steps/s over %.0f wall s'
           % (summary['steps_per_s'], summary['wall_s']))
+    greedy_path = os.path.join(folder, 'eval_summary.json')
+    if os.path.exists(greedy_path):
+        with open(greedy_path) as stream:
+            greedy = json.load(stream)
+        print('greedy (eps 0):  %.0f %% success over %d episodes, mean return %.3f' % (
+            100.0 * greedy['success_rate'], greedy['episodes'], greedy['mean_return']))
     for figure in sorted(glob.glob(os.path.join(folder, '*.png'))):
         print('figure:          %s' % os.path.abspath(figure))
     return 0 if summary.get('status') == 'completed' else 1
