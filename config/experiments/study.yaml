@@ -50,3 +50,7 @@ groups:
      change: "default with epsilon x0.95 per episode"}
   - {name: dqn_precise_gps, algo: dqn, task: default_precise_gps, seeds: [100, 101, 102],
      change: "DQN (measured state) with a GPS of sigma 0.05 m instead of 0.25 m"}
+  - {name: epsilon_096, algo: study/epsilon_096, task: default, seeds: [100, 101, 102],
+     change: "default with epsilon x0.96 per episode"}
+  - {name: two_updates_per_step, algo: study/two_updates_per_step, task: default,
+     seeds: [100, 101, 102], change: "default with 2 gradient steps per tick instead of 1"}
