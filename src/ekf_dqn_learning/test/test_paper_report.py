@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 from scipy import stats as scipy_stats
 
-from ekf_dqn_learning.paper_report import (comparison_data, comparison_markdown, study_markdown,
-                                           table2_data, table2_markdown)
+from ekf_dqn_learning.paper_report import (comparison_data, comparison_markdown,
+                                           qlearning_markdown, study_markdown, table2_data,
+                                           table2_markdown)
 from ekf_dqn_learning.stats import (PAPER_P, PAPER_T, PAPER_TABLE2, bootstrap_ci,
                                     bootstrap_diff_ci, paper_t_test, paper_t_test_candidates)
 from test_run_results import RETURNS, make_sweep, reward_avg, success_pct
@@ -212,3 +213,13 @@ def test_study_markdown(sweep):
     assert rows['EKF-DQN s_{k+2}'][3] == '2 of 3'
     assert rows['Q-learning'][5] == '— (—, —)'
     assert 'ekf_dqn_p2: seed 2 missing (not finished (status running))' in text
+
+
+def test_qlearning_summary_per_seed_and_mean(sweep):
+    text = qlearning_markdown(sweep)
+    rows = [line for line in text.splitlines() if line.startswith('| ')][1:]
+    # Seed 0: 40 episodes of 1.0, no success; seed 1: 2.5 on average, 2 of 40 = 5 %.
+    assert rows[0].startswith('| 0 | 40 | 1.00 | 1.00 |') and '| 0.00 % |' in rows[0]
+    assert rows[1].startswith('| 1 | 40 | 2.50 | 3.00 |') and '| 5.00 % |' in rows[1]
+    assert rows[2].startswith('| mean |  | 1.75 | 2.00 |') and '2.50 %' in rows[2]
+    assert rows[2].endswith('| — |')                       # never evaluated greedily

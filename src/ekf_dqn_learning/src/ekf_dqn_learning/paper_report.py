@@ -428,6 +428,7 @@ def reproduce_markdown(spec, sweep=None, figures=None, n_resamples=10000, seed=0
              'Spec: `%s`.%s' % (os.path.basename(spec.path),
                                 ' ' + spec.description if spec.description else ''), '',
              sweep_markdown(sweep), '', '## Table 2', '', table2_markdown(spec),
+             '## Q-learning', '', qlearning_markdown(spec), '',
              '## EKF-DQN vs DQN', '',
              comparison_markdown(spec, n_resamples=n_resamples, seed=seed), '## Figures', '']
     for name, entry in (figures or {}).items():
@@ -436,6 +437,26 @@ def reproduce_markdown(spec, sweep=None, figures=None, n_resamples=10000, seed=0
         else:
             lines += ['%s' % entry['caption'], '', '![%s](%s)' % (name, name), '']
     return '\n'.join(lines).rstrip('\n') + '\n'
+
+
+def qlearning_markdown(spec, threshold=MA20_THRESHOLD):
+    """Tabular Q-learning's runs (not in the paper's Table 2; its Figure 11 shows them)."""
+    res = load_results(spec, ('qlearning',), threshold)['qlearning']
+    if res is None or not res.runs:
+        return 'Q-learning: missing (no finished qlearning run in the spec).'
+    rows = [[str(r.seed), str(r.episodes), _fmt(r.reward_average), _fmt(r.final_ma20),
+             _fmt(r.best_return), _fmt(r.success_rate, 2, ' %'),
+             _fmt(r.greedy_success_rate, 0, ' %')] for r in res.runs]
+    rows.append(['mean', '', _fmt(float(np.mean(res.values('reward_average')))),
+                 _fmt(float(np.mean(res.values('final_ma20')))),
+                 _fmt(float(np.mean(res.values('best_return')))),
+                 _fmt(float(np.mean(res.values('success_rate'))), 2, ' %'),
+                 _fmt(float(np.mean(res.values('greedy_success_rate'))), 0, ' %')
+                 if res.values('greedy_success_rate') else DASH])
+    text = _table(['Seed', 'Episodes', 'Reward average', 'Final MA20', 'Best return',
+                   'Training success', 'Greedy success'], rows)
+    missing = _missing_lines({'qlearning': res})
+    return text + ('\n\nMissing runs:\n' + '\n'.join(missing) if missing else '')
 
 
 def report_data(spec, sweep=None, figures=None, n_resamples=10000, seed=0):
