@@ -12,12 +12,14 @@ run failed (its log's last lines are printed), 130 on Ctrl-C.
 
 import argparse
 import datetime
+import fcntl
 import json
 import os
 import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -41,11 +43,22 @@ def port_is_free(port):
     return True
 
 
-def free_port(start, taken):
+def claim_port(start):
+    """(port, lock file) of the first port from `start` that no sweep holds and nothing
+    listens on. The lock is held for the run's lifetime, so two sweeps started together
+    never pick the same master port between the probe and roslaunch's bind."""
     port = start
-    while port in taken or not port_is_free(port):
+    while True:
+        lock = open(os.path.join(tempfile.gettempdir(), 'ekf_dqn_sweep_port_%d.lock' % port), 'w')
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            lock.close()
+        else:
+            if port_is_free(port):
+                return port, lock
+            lock.close()
         port += 1
-    return port
 
 
 def _default_sigint():
@@ -77,35 +90,52 @@ def launch_command(job, todo, spec, port):
 
 
 class Slot:
-    """One running ROS graph."""
+    """One ROS graph: started by start(), stopped (and its port released) by stop()."""
 
-    def __init__(self, job, todo, spec, port):
-        self.job, self.todo, self.port = job, todo, port
-        os.makedirs(job.run_dir, exist_ok=True)
+    def __init__(self, job, todo, spec, first_port):
+        self.job, self.todo, self.spec = job, todo, spec
+        self.port, self._port_lock = claim_port(first_port)
+        self.proc = None
+        self.log = None
+        self.start_time = time.monotonic()
         self.log_path = os.path.join(job.run_dir, 'launch.log')
-        env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
-                   PATH='/usr/bin:' + os.environ.get('PATH', ''),
-                   ROS_LOG_DIR=os.path.join(job.run_dir, 'ros_log'))
+        self.ros_log_dir = os.path.join(job.run_dir, 'ros_log')
+
+    def start(self):
+        os.makedirs(self.job.run_dir, exist_ok=True)
+        env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % self.port,
+                   PATH='/usr/bin:' + os.environ.get('PATH', ''), ROS_LOG_DIR=self.ros_log_dir)
         self.log = open(self.log_path, 'a')
-        self.start = time.monotonic()
+        self.start_time = time.monotonic()
         # Own process group: Ctrl-C of the sweep stops each graph through its roslaunch.
-        self.proc = subprocess.Popen(launch_command(job, todo, spec, port), cwd=ROOT, env=env,
-                                     stdout=self.log, stderr=subprocess.STDOUT,
-                                     stdin=subprocess.DEVNULL, start_new_session=True,
-                                     preexec_fn=_default_sigint)
+        self.proc = subprocess.Popen(launch_command(self.job, self.todo, self.spec, self.port),
+                                     cwd=ROOT, env=env, stdout=self.log,
+                                     stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                     start_new_session=True, preexec_fn=_default_sigint)
 
     def poll(self):
-        return self.proc.poll()
+        return self.proc.poll() if self.proc is not None else None
 
-    def stop(self):
-        if self.proc.poll() is None:
+    def interrupt(self):
+        if self.proc is not None and self.proc.poll() is None:
             os.killpg(self.proc.pid, signal.SIGINT)
+
+    def stop(self, timeout=30.0):
+        """SIGINT (roslaunch stops its nodes, the learner checkpoints), SIGKILL after
+        `timeout`; roslaunch puts each node in a session of its own, so the kill also finds
+        them by the log folder every node of this graph was started with."""
+        if self.proc is not None and self.proc.poll() is None:
+            self.interrupt()
             try:
-                self.proc.wait(timeout=30)
+                self.proc.wait(timeout=timeout)
             except subprocess.TimeoutExpired:
                 os.killpg(self.proc.pid, signal.SIGKILL)
                 self.proc.wait()
-        self.log.close()
+                subprocess.run(['pkill', '-KILL', '-f', '__log:=%s/' % self.ros_log_dir],
+                               check=False)
+        if self.log is not None:
+            self.log.close()
+        self._port_lock.close()
 
 
 def tail(path, lines=15):
@@ -129,48 +159,62 @@ def describe(job):
 
 
 def run_sweep(spec, jobs, workers, first_port=FIRST_PORT):
+    """Runs what is left of `jobs`, `workers` at a time.
+
+    Returns (exit code, runs started, runs already finished before this pass)."""
     todo = [(job, job_todo(job, spec.eval_episodes)) for job in jobs]
     pending = [(job, what) for job, what in todo if what != DONE]
     progress = Progress(len(todo), len(todo) - len(pending), workers)
     print('%s: %d runs, %d finished before, %d to do, %d at a time'
           % (os.path.relpath(spec.path, ROOT), len(todo), len(todo) - len(pending),
              len(pending), workers), flush=True)
-    running, failed = {}, []
+    running, failed, started = [], [], 0
     previous = signal.signal(signal.SIGTERM, _sigterm_as_interrupt)
+    code = 0
     try:
         while pending or running:
             while pending and len(running) < workers:
                 job, what = pending.pop(0)
-                slot = Slot(job, what, spec, free_port(first_port, set(running)))
-                running[slot.port] = slot
+                slot = Slot(job, what, spec, first_port)
+                running.append(slot)     # before it starts: an interrupt then still stops it
+                slot.start()
+                started += 1
                 print('  start %s (%s) on port %d' % (job.name, what, slot.port), flush=True)
             time.sleep(0.5)
-            for port, slot in list(running.items()):
-                code = slot.poll()
-                if code is None:
-                    continue
+            for slot in [s for s in running if s.poll() is not None]:
+                code_of_run = slot.poll()
                 slot.stop()
-                del running[port]
+                running.remove(slot)
                 left = job_todo(slot.job, spec.eval_episodes)
-                if code == 0 and left == DONE:
-                    progress.finished(time.monotonic() - slot.start)
+                seconds = time.monotonic() - slot.start_time
+                if code_of_run == 0 and left == DONE:
+                    progress.finished(seconds)
                     print('  done  %s in %s: %s [%s]' % (
-                        slot.job.name, format_duration(time.monotonic() - slot.start),
-                        describe(slot.job), progress.line()), flush=True)
+                        slot.job.name, format_duration(seconds), describe(slot.job),
+                        progress.line()), flush=True)
                 else:
                     failed.append(slot.job)
                     print('  FAILED %s (exit %s, still to %s); last lines of %s:\n%s'
-                          % (slot.job.name, code, left, slot.log_path, tail(slot.log_path)),
-                          flush=True)
+                          % (slot.job.name, code_of_run, left, slot.log_path,
+                             tail(slot.log_path)), flush=True)
     except KeyboardInterrupt:
         print('interrupted: stopping %d runs (each keeps its checkpoint; rerun to resume)'
               % len(running), flush=True)
-        for slot in running.values():
-            slot.stop()
-        return 130
+        code = 130
     finally:
+        # Whatever ended the loop, no graph outlives the sweep; a second Ctrl-C must not
+        # cut this short.
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        for slot in running:
+            slot.interrupt()
+        for slot in running:
+            slot.stop()
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         signal.signal(signal.SIGTERM, previous)
-    return 1 if failed else 0
+    if code == 0 and failed:
+        code = 1
+    return code, started, len(todo) - len(pending)
 
 
 def main(argv=None):
@@ -195,12 +239,16 @@ def main(argv=None):
         print('experiments: no group %s in %s' % (', '.join(unknown), args.spec), file=sys.stderr)
         return 2
     start, started = time.monotonic(), _now()
-    code = run_sweep(spec, spec.jobs(groups), args.jobs, args.first_port)
+    code, runs_started, done_before = run_sweep(spec, spec.jobs(groups), args.jobs,
+                                                args.first_port)
     wall = time.monotonic() - start
     print('sweep %s in %s' % ('finished' if code == 0 else 'stopped (exit %d)' % code,
                               format_duration(wall)), flush=True)
-    if code == 0 and not groups:
-        write_sweep_record(spec, argv, started, wall, args.jobs)
+    if runs_started and not groups:
+        write_sweep_record(spec, argv, {'started': started, 'finished': _now(),
+                                        'wall_s': round(wall, 1), 'jobs': args.jobs,
+                                        'runs_started': runs_started, 'exit': code},
+                           fresh=done_before == 0, complete=code == 0)
     return code
 
 
@@ -208,17 +256,24 @@ def _now():
     return datetime.datetime.now().astimezone().isoformat(timespec='seconds')
 
 
-def write_sweep_record(spec, argv, started, wall, jobs):
-    """<runs_root>/sweep.json: how the last complete pass over the spec was run."""
+def write_sweep_record(spec, argv, this_pass, fresh, complete):
+    """<runs_root>/sweep.json: the passes that produced the spec's runs. A pass that found no
+    finished run starts the list afresh; an interrupted sweep and its resumptions add up,
+    and a rerun that only skips finished runs writes nothing."""
+    path = os.path.join(spec.runs_root, 'sweep.json')
+    previous = None if fresh else read_json(path)
+    passes = (previous or {}).get('passes', []) + [this_pass]
     command = ' '.join(['scripts/experiments.py'] + list(sys.argv[1:] if argv is None else argv))
-    record = {'command': command, 'spec': os.path.relpath(spec.path, ROOT), 'started': started,
-              'finished': _now(), 'wall_s': round(wall, 1), 'jobs': jobs,
-              'cores': os.cpu_count(), 'runs': len(spec.jobs())}
+    record = {'command': command, 'spec': os.path.relpath(spec.path, ROOT),
+              'started': passes[0]['started'], 'finished': this_pass['finished'],
+              'wall_s': round(sum(p['wall_s'] for p in passes), 1), 'jobs': this_pass['jobs'],
+              'cores': os.cpu_count(), 'runs': len(spec.jobs()), 'complete': complete,
+              'passes': passes}
     os.makedirs(spec.runs_root, exist_ok=True)
-    tmp = os.path.join(spec.runs_root, 'sweep.json.tmp')
+    tmp = path + '.tmp'
     with open(tmp, 'w') as stream:
         json.dump(record, stream, indent=2)
-    os.replace(tmp, os.path.join(spec.runs_root, 'sweep.json'))
+    os.replace(tmp, path)
 
 
 if __name__ == '__main__':

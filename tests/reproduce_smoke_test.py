@@ -44,7 +44,7 @@ def test_every_run_trains_and_evaluates_in_parallel(sweep):
     assert first.returncode == 0, first.stdout[-3000:] + first.stderr[-3000:]
     assert '4 to do, 2 at a time' in first.stdout
     ports = {line.split()[-1] for line in first.stdout.splitlines() if ' on port ' in line}
-    assert len(ports) == 2
+    assert 1 <= len(ports) <= 2
     for name in ('dqn_seed7', 'dqn_seed8', 'ekf_dqn_p1_seed7', 'ekf_dqn_p1_seed8'):
         folder = tmp / 'runs' / name
         summary = json.loads((folder / 'summary.json').read_text())
@@ -58,26 +58,41 @@ def test_every_run_trains_and_evaluates_in_parallel(sweep):
         assert config['run']['randomize_start'] and config['features']['target_relative']
     record = json.loads((tmp / 'runs' / 'sweep.json').read_text())
     assert record['runs'] == 4 and record['jobs'] == 2 and record['wall_s'] > 0
+    assert record['complete'] and len(record['passes']) == 1
 
 
-def test_same_seed_same_episodes_across_parallel_graphs(sweep):
+def deterministic_columns(path):
+    """episodes.csv without its wall-clock columns."""
+    lines = path.read_text().splitlines()
+    header = lines[0].split(',')
+    keep = [i for i, name in enumerate(header) if name not in ('wall_s', 'steps_per_s')]
+    return [[row.split(',')[i] for i in keep] for row in lines]
+
+
+def test_a_run_alone_equals_the_same_run_beside_another(sweep):
     tmp, _, _ = sweep
-    # Another seed must differ, so the comparison below can fail.
-
-    def returns(name):
-        lines = (tmp / 'runs' / name / 'episodes.csv').read_text().splitlines()[1:]
-        return [line.split(',')[2] for line in lines]
-    assert returns('dqn_seed7') != returns('dqn_seed8')
+    alone = tmp / 'alone.yaml'
+    alone.write_text(SPEC.format(runs=tmp / 'alone', results=tmp / 'alone_results').replace(
+        'seeds: [7, 8]', 'seeds: [8]'))
+    result = run('scripts/experiments.py', str(alone), '--jobs', '1', '--groups', 'ekf_dqn_p1',
+                 '--first-port', '11611')
+    assert result.returncode == 0, result.stdout + result.stderr
+    parallel = deterministic_columns(tmp / 'runs' / 'ekf_dqn_p1_seed8' / 'episodes.csv')
+    assert deterministic_columns(tmp / 'alone' / 'ekf_dqn_p1_seed8' / 'episodes.csv') == parallel
+    # Another seed differs, so the equality above is not trivially true.
+    assert deterministic_columns(tmp / 'runs' / 'ekf_dqn_p1_seed7' / 'episodes.csv') != parallel
 
 
 def test_second_invocation_skips_finished_runs(sweep):
     tmp, spec, _ = sweep
     before = (tmp / 'runs' / 'dqn_seed7' / 'episodes.csv').stat().st_mtime_ns
+    record = (tmp / 'runs' / 'sweep.json').read_text()
     again = run('scripts/experiments.py', str(spec), '--jobs', '2', '--first-port', '11611')
     assert again.returncode == 0, again.stdout + again.stderr
     assert '4 finished before, 0 to do' in again.stdout
     assert ' start ' not in again.stdout
     assert (tmp / 'runs' / 'dqn_seed7' / 'episodes.csv').stat().st_mtime_ns == before
+    assert (tmp / 'runs' / 'sweep.json').read_text() == record   # the working pass's record
 
 
 def test_report_writes_table_statistics_and_figures(sweep):

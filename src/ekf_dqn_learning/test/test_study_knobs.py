@@ -102,9 +102,44 @@ def test_greedy_evaluation_writes_each_ticks_pose(tmp_path):
     metrics = trainer.evaluate()
     with open(tmp_path / 'r' / 'eval_trajectory.csv', newline='') as stream:
         rows = list(csv.DictReader(stream))
-    assert len(rows) == sum(r.steps for r in metrics.records)
+    assert len(rows) == sum(r.steps + 1 for r in metrics.records)   # + each final pose
     assert {int(r['episode']) for r in rows} == {0, 1}
     first = rows[0]
     assert int(first['step']) == 0 and int(first['action']) in (0, 1, 2)
     # The measured source: the state pose is the GPS fix.
     assert float(first['x']) == pytest.approx(float(first['gps_x']), abs=1e-4)
+
+
+def test_a_run_resumes_and_evaluates_only_in_its_own_environment(tmp_path):
+    config = resolve({'run': {'name': 'r', 'episodes': 2, 'checkpoint_every': 1,
+                              'eval_episodes': 1}, 'dqn': {'hidden_layers': [8]}})
+    task = {'simulator/control_period': 0.5, 'world': 'track.yaml'}
+    Trainer(config, PointRobotWorld(), runs_root=str(tmp_path), handle_signals=False,
+            environment=task).train()
+    more = dict(config, run=dict(config['run'], episodes=3))
+    same = Trainer(more, PointRobotWorld(), runs_root=str(tmp_path), handle_signals=False,
+                   environment=dict(task))
+    assert same.train(resume=True).completed
+    other = dict(task, **{'simulator/control_period': 0.1})
+    with pytest.raises(ConfigError, match='control_period'):
+        Trainer(more, PointRobotWorld(), runs_root=str(tmp_path), handle_signals=False,
+                environment=other).train(resume=True)
+    with pytest.raises(ConfigError, match='control_period'):
+        Trainer(more, PointRobotWorld(), runs_root=str(tmp_path), handle_signals=False,
+                environment=other).evaluate()
+    changed = dict(more, learning=dict(more['learning'], gamma=0.5))
+    with pytest.raises(ConfigError, match='learning'):
+        Trainer(changed, PointRobotWorld(), runs_root=str(tmp_path), handle_signals=False,
+                environment=dict(task)).evaluate()
+
+
+def test_greedy_trajectory_ends_with_the_final_pose(tmp_path):
+    config = resolve({'run': {'name': 'r', 'episodes': 1, 'eval_episodes': 1},
+                      'dqn': {'hidden_layers': [8]}})
+    trainer = Trainer(config, PointRobotWorld(), runs_root=str(tmp_path), handle_signals=False)
+    trainer.train()
+    steps = trainer.evaluate().records[0].steps
+    with open(tmp_path / 'r' / 'eval_trajectory.csv', newline='') as stream:
+        rows = list(csv.DictReader(stream))
+    assert len(rows) == steps + 1
+    assert int(rows[-1]['step']) == steps and int(rows[-1]['action']) == -1

@@ -7,7 +7,6 @@ alone, so an interrupted sweep reruns only what is unfinished. ROS-free: the pro
 launching lives in scripts/experiments.py.
 """
 
-import json
 import math
 import os
 from dataclasses import dataclass, field
@@ -15,6 +14,7 @@ from typing import List
 
 from .config import read_yaml_mapping
 from .errors import ConfigError
+from .run_io import read_json_file as read_json
 
 _GROUP_KEYS = {'name', 'label', 'algo', 'task', 'seeds', 'episodes', 'change', 'world'}
 _SPEC_KEYS = {'runs_root', 'results', 'eval_episodes', 'groups', 'description'}
@@ -129,14 +129,6 @@ def _parse_group(entry, path, where):
     return Group(name=name, label=str(entry.get('label', name)), algo=str(entry['algo']),
                  task=str(entry.get('task', 'default')), seeds=list(seeds), episodes=episodes,
                  change=str(entry.get('change', '')), world=str(entry.get('world', '')))
-
-
-def read_json(path):
-    try:
-        with open(path) as stream:
-            return json.load(stream)
-    except (FileNotFoundError, json.JSONDecodeError):
-        return None
 
 
 def job_todo(job, eval_episodes):

@@ -412,7 +412,10 @@ def sweep_markdown(sweep):
     rows = [['Command', '`%s`' % sweep.get('command', DASH)],
             ['Started', sweep.get('started', DASH)], ['Finished', sweep.get('finished', DASH)],
             ['Wall time', _duration(sweep.get('wall_s'))],
-            ['Runs (jobs)', sweep.get('jobs', DASH)], ['Cores', sweep.get('cores', DASH)]]
+            ['Passes (an interrupted sweep and its resumptions)', len(sweep.get('passes', [1]))],
+            ['Runs', sweep.get('runs', DASH)], ['Runs at a time', sweep.get('jobs', DASH)],
+            ['Cores', sweep.get('cores', DASH)],
+            ['All runs finished', 'yes' if sweep.get('complete', True) else 'no']]
     return _table(['Sweep', ''], rows)
 
 

@@ -107,6 +107,18 @@ class RunDirectory:
         return best[1] if best else None
 
 
+ENVIRONMENT_FILE = 'environment.json'
+
+
+def read_json_file(path):
+    """The JSON in `path`, or None when it is missing or torn."""
+    try:
+        with open(path) as stream:
+            return json.load(stream)
+    except (FileNotFoundError, json.JSONDecodeError):
+        return None
+
+
 TRAJECTORY_COLUMNS = ('episode', 'step', 'x', 'y', 'yaw', 'gps_x', 'gps_y', 'next_target',
                       'action')
 

@@ -17,9 +17,9 @@ from .actions import ActionSet
 from .agents import Transition, make_agent
 from .errors import CheckpointError, ConfigError, LearnerError
 from .features import FeatureExtractor
-from .metrics import EpisodeRecord, RunMetrics, WallTimeSplit
-from .run_io import (RunDirectory, load_checkpoint, records_from_checkpoint, save_checkpoint,
-                     write_trajectory_csv)
+from .metrics import EpisodeRecord, RunMetrics, WallTimeSplit, json_safe
+from .run_io import (ENVIRONMENT_FILE, RunDirectory, load_checkpoint, read_json_file,
+                     records_from_checkpoint, save_checkpoint, write_trajectory_csv)
 from .seeding import episode_seed, seed_everything
 
 LOG = logging.getLogger(__name__)
@@ -57,9 +57,12 @@ class Trainer:
     """
 
     def __init__(self, config, env, runs_root='runs', run_name=None, on_episode=None,
-                 handle_signals=True):
+                 handle_signals=True, environment=None):
         self.config = config
         self.env = env
+        # What the run learns in besides its config (the task: control tick, episode
+        # length, sensor noise, world); a resume in another environment is refused.
+        self.environment = environment
         self.run = RunDirectory(runs_root, run_name or config['run']['name'])
         self.features = FeatureExtractor.from_config(config)
         self.actions = ActionSet.from_config(config)
@@ -135,6 +138,8 @@ class Trainer:
                                % self.run.path)
         self.run.create()
         self.run.write_config(self.config)
+        if self.environment is not None:
+            self.run.write_json(ENVIRONMENT_FILE, self.environment)
         self._build_agent()
         self.metrics = RunMetrics()
         self.run.episodes.rewrite([])
@@ -149,6 +154,7 @@ class Trainer:
             raise CheckpointError(self.run.checkpoint_dir, 'no checkpoint to resume from')
         payload = load_checkpoint(path)
         self._check_resumable_config(payload['config'], path)
+        self._check_environment()
         self._build_agent()
         try:
             self.agent.load_state_dict(payload['agent'])
@@ -164,6 +170,19 @@ class Trainer:
         self.run.write_config(self.config)
         LOG.info('resumed %s at episode %d from %s', self.run.path, len(records), path)
         return len(records)
+
+    def _check_environment(self):
+        if self.environment is None:
+            return
+        stored = read_json_file(self.run.file(ENVIRONMENT_FILE))
+        if stored is not None and stored != json_safe(self.environment):
+            changed = sorted(k for k in set(stored) | set(self.environment)
+                             if stored.get(k) != json_safe(self.environment).get(k))
+            raise ConfigError(self.run.file(ENVIRONMENT_FILE), 'the run was trained in another '
+                              'environment (%s differ: %s now, %s then), so it cannot be '
+                              'continued here' % (', '.join(changed),
+                                                  {k: self.environment.get(k) for k in changed},
+                                                  {k: stored.get(k) for k in changed}))
 
     def _check_resumable_config(self, stored, path):
         current = copy.deepcopy(self.config)
@@ -247,6 +266,11 @@ class Trainer:
                                 features=t_learn - t_features,
                                 learn=time.perf_counter() - t_learn)
             state = next_state
+        if trajectory is not None:
+            # Where the last action left the robot (no action follows: -1).
+            x, y, yaw = self.features.base_state(obs)[:3]
+            trajectory.append((episode, steps, x, y, yaw, obs.gps_x, obs.gps_y,
+                               obs.mission.next_target, -1))
         mean_loss = self.agent.end_episode() if learn else float('nan')
         return EpisodeRecord(
             episode=episode, steps=steps, episode_return=float(episode_return),
@@ -291,7 +315,14 @@ class Trainer:
             checkpoint = final if os.path.isfile(final) else self.run.latest_checkpoint()
             if checkpoint is None:
                 raise CheckpointError(self.run.checkpoint_dir, 'no checkpoint to evaluate')
+            own_run = True
+        else:
+            own_run = False
         payload = load_checkpoint(checkpoint)
+        if own_run:
+            # The run's own network is evaluated with the config it was trained with.
+            self._check_resumable_config(payload['config'], checkpoint)
+            self._check_environment()
         self._build_agent()
         try:
             self.agent.load_state_dict(payload['agent'])

@@ -5,6 +5,7 @@ one EpisodeSummary per episode on learner/episode and turns Ctrl-C / SIGTERM / a
 simulator into a flushed CSV and a checkpoint on disk.
 """
 
+import hashlib
 import logging
 import os
 import sys
@@ -71,7 +72,8 @@ class LearnerNode:
         runs_root = os.path.abspath(rospy.get_param('~runs_root', 'runs'))
         run_name = rospy.get_param('~run_name', '') or None
         self.trainer = Trainer(self.config, self.env, runs_root=runs_root, run_name=run_name,
-                               on_episode=self.publish_episode, handle_signals=True)
+                               on_episode=self.publish_episode, handle_signals=True,
+                               environment=environment(world_file))
 
     def publish_episode(self, record, metrics):
         msg = EpisodeSummary(
@@ -99,6 +101,23 @@ class LearnerNode:
             metrics = self.trainer.evaluate()
             report(self.trainer.run.path, 'greedy evaluation', metrics)
         return 0
+
+
+# The task and sensor parameters that change what a run learns, read from the nodes that
+# use them (the launch file loads config/tasks/<task>/ into them).
+ENVIRONMENT_PARAMS = ('simulator/control_period', 'simulator/substeps', 'simulator/max_steps',
+                      'simulator/gps/sigma_horizontal', 'simulator/gps/rate',
+                      'ekf/prediction/period')
+
+
+def environment(world_file):
+    """What the run learns in besides its config, stored with the run (environment.json)."""
+    env = {name: rospy.get_param(name, None) for name in ENVIRONMENT_PARAMS}
+    if world_file:
+        with open(world_file, 'rb') as stream:
+            env['world_sha256'] = hashlib.sha256(stream.read()).hexdigest()
+        env['world'] = os.path.basename(world_file)
+    return env
 
 
 def report(run_path, status, metrics):
