@@ -18,3 +18,4 @@ odom_frame: odom
 base_frame: base_link
 start_sigma_xy: 0.05        # m, initialpose covariance
 start_sigma_theta: 0.05     # rad
+initialpose_noise: false    # true: initialpose = start + N(0, start_sigma_*), not the exact start

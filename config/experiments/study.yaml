@@ -54,3 +54,7 @@ groups:
      change: "default with epsilon x0.96 per episode"}
   - {name: two_updates_per_step, algo: study/two_updates_per_step, task: default,
      seeds: [100, 101, 102], change: "default with 2 gradient steps per tick instead of 1"}
+  - {name: noisy_initialpose, algo: ekf_dqn_p1, task: default_noisy_initialpose,
+     seeds: [100, 101, 102], change: "default, initial pose reported with a 0.05 m / 0.05 rad error"}
+  - {name: noisy_initialpose_dqn, algo: dqn, task: default_noisy_initialpose,
+     seeds: [100, 101, 102], change: "DQN, initial pose reported with a 0.05 m / 0.05 rad error"}

@@ -130,3 +130,35 @@ TEST(Mission, WalkingPersonRunsIntoAStandingRobot) {
   EXPECT_EQ(sim.output().mission.termination, Termination::kPerson);
   EXPECT_NE(sim.output().mission.reason.find("walker"), std::string::npos);
 }
+
+TEST(Mission, InitialPoseEstimateIsExactUnlessNoiseIsOn) {
+  SimConfig exact;
+  Simulator a(test::openWorld(), exact);
+  ASSERT_TRUE(a.reset(5).ok);
+  EXPECT_EQ(a.output().start_estimate.x, a.output().truth.x);
+  EXPECT_EQ(a.output().start_estimate.theta, a.output().truth.theta);
+  const auto gps_exact = a.output().gps;
+
+  SimConfig noisy;
+  noisy.initialpose_noise = true;
+  noisy.start_sigma_xy = 0.1;
+  noisy.start_sigma_theta = 0.2;
+  Simulator b(test::openWorld(), noisy), c(test::openWorld(), noisy);
+  ASSERT_TRUE(b.reset(5).ok);
+  ASSERT_TRUE(c.reset(5).ok);
+  const Pose2D truth = b.output().truth;
+  const Pose2D reported = b.output().start_estimate;
+  EXPECT_NE(reported.x, truth.x);
+  EXPECT_NE(reported.theta, truth.theta);
+  EXPECT_LT(std::hypot(reported.x - truth.x, reported.y - truth.y), 0.6);  // 6 sigma of 0.1
+  EXPECT_LT(std::fabs(reported.theta - truth.theta), 1.2);
+  // Seeded: the same seed reports the same estimate; the truth and the GPS do not move.
+  EXPECT_EQ(c.output().start_estimate.x, reported.x);
+  EXPECT_EQ(truth.x, a.output().truth.x);
+  ASSERT_EQ(gps_exact.has_value(), b.output().gps.has_value());
+  if (gps_exact) {
+    EXPECT_EQ(gps_exact->east, b.output().gps->east);
+  }
+  ASSERT_TRUE(b.reset(6).ok);
+  EXPECT_NE(b.output().start_estimate.x, reported.x);
+}

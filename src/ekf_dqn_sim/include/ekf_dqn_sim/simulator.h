@@ -29,6 +29,9 @@ struct SimConfig {
   CameraConfig camera;
   // Uncertainty reported with the start pose (initialpose covariance).
   double start_sigma_xy = 0.05, start_sigma_theta = 0.05;
+  // Report the start pose with a N(0, start_sigma_*) error drawn per episode (its own
+  // stream), as an operator's pose estimate would be, instead of the exact start.
+  bool initialpose_noise = false;
 };
 
 // A SimConfig value outside its allowed range. param() is the parameter's name
@@ -54,6 +57,7 @@ void validate(const SimConfig& c);
 struct TickOutput {
   MissionState mission;
   Pose2D truth;
+  Pose2D start_estimate;  // the start pose as reported at tick 0 (initialpose)
   BodyTwist truth_twist;  // from the pose change over the tick
   WheelSpeeds applied;    // wheel speeds applied during the tick that ended now
   std::optional<GpsFix> gps;

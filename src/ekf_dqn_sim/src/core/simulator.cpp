@@ -104,6 +104,13 @@ ResetResult Simulator::reset(uint64_t seed, bool randomize_start,
   sonar_.reset(seed);
   out_ = TickOutput{};
   out_.truth = pose;
+  out_.start_estimate = pose;
+  if (cfg_.initialpose_noise) {
+    Rng rng(streamSeed(seed, "initialpose"));
+    out_.start_estimate.x += gauss(rng, cfg_.start_sigma_xy);
+    out_.start_estimate.y += gauss(rng, cfg_.start_sigma_xy);
+    out_.start_estimate.theta = wrapAngle(pose.theta + gauss(rng, cfg_.start_sigma_theta));
+  }
   measure(BodyTwist{});
   r.ok = true;
   r.start = pose;

@@ -153,6 +153,7 @@ SimConfig loadSimConfig(const ros::NodeHandle& pnh) {
   get(pnh, "max_steps", c.max_steps);
   get(pnh, "start_sigma_xy", c.start_sigma_xy);
   get(pnh, "start_sigma_theta", c.start_sigma_theta);
+  get(pnh, "initialpose_noise", c.initialpose_noise);
 
   const ros::NodeHandle r(pnh, "robot");
   get(r, "wheel_radius", c.robot.wheel_radius);

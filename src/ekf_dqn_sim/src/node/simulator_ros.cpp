@@ -159,7 +159,7 @@ void SimulatorRos::publishTick() {
   truth_pub_.publish(toGroundTruth(out.truth, out.truth_twist, t, opt_.map_frame, opt_.base_frame));
   manifest_.push_back("ground_truth/odom");
   if (out.mission.tick == 0) {
-    initialpose_pub_.publish(toInitialPose(out.truth, sim_->config(), t, opt_.map_frame));
+    initialpose_pub_.publish(toInitialPose(out.start_estimate, sim_->config(), t, opt_.map_frame));
     manifest_.push_back("initialpose");
   }
   ekf_dqn_msgs::MissionStatus status =
