@@ -10,6 +10,7 @@ prints a table: wall time, speed-up, runs per minute. It also reprints the last
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -62,6 +63,8 @@ def main():
         speedup = serial / wall if serial else float('nan')
         rate = 60.0 * args.runs / wall
         print('| %d at a time | %.1f s | %.2f | %.1f |' % (jobs, wall, speedup, rate))
+    if status == 0:
+        shutil.rmtree(tmp, ignore_errors=True)   # a failed pass keeps its logs
     record = os.path.join(ROOT, 'runs', 'reproduce', 'sweep.json')
     if os.path.isfile(record):
         with open(record) as stream:

@@ -26,8 +26,9 @@ def main(folder):
     if os.path.exists(greedy_path):
         with open(greedy_path) as stream:
             greedy = json.load(stream)
-        print('greedy (eps 0):  %.0f %% success over %d episodes, mean return %.3f' % (
-            100.0 * greedy['success_rate'], greedy['episodes'], greedy['mean_return']))
+        if greedy.get('episodes'):
+            print('greedy (eps 0):  %.0f %% success over %d episodes, mean return %.3f' % (
+                100.0 * greedy['success_rate'], greedy['episodes'], greedy['mean_return']))
     for figure in sorted(glob.glob(os.path.join(folder, '*.png'))):
         print('figure:          %s' % os.path.abspath(figure))
     return 0 if summary.get('status') == 'completed' else 1

@@ -54,18 +54,19 @@ def read(bag_path):
 def measured_states(topics, enu):
     """(x, y, yaw) the DQN sees at each tick, rebuilt as lockstep_env does."""
     states = {}
-    gps_xy, start_yaw, odom_yaw0 = None, 0.0, None
+    gps_xy, start_yaw, odom_yaw0, odom = None, 0.0, None, None
     fixes, starts, odoms = (topics.get(t, {}) for t in ('gps/fix', 'initialpose', 'wheel_odom'))
     for stamp in sorted(topics['ground_truth/odom']):
         if stamp in starts:
             pose = starts[stamp].pose.pose
-            start_yaw, odom_yaw0 = yaw(pose.orientation), None
+            start_yaw, odom_yaw0, odom = yaw(pose.orientation), None, None
             gps_xy = (pose.position.x, pose.position.y)
         fix = fixes.get(stamp)
         if fix is not None and fix.status.status >= 0:
             gps_xy = enu.from_geodetic(fix.latitude, fix.longitude, fix.altitude)[:2]
         heading = start_yaw
-        odom = odoms.get(stamp)
+        # A tick without odometry holds the last message of the episode, as lockstep_env does.
+        odom = odoms.get(stamp, odom)
         if odom is not None:
             if odom_yaw0 is None:
                 odom_yaw0 = yaw(odom.pose.pose.orientation)

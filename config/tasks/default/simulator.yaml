@@ -1,7 +1,7 @@
 # Task "default" (make run, make reproduce): one control tick is 0.5 s of sim time, so an
 # action visibly changes the heading (a turn action: 0.07 rad a tick instead of 0.015) and a
-# full mission is ~100 decisions instead of ~500. Same physics step (25 x 0.02 s), same
-# 75 s of sim time per episode.
+# full mission is ~100 decisions instead of ~500. Same physics step (25 x 0.02 s); an
+# episode is at most 75 s of sim time (task paper: 600 x 0.1 s = 60 s).
 # Why: docs/results/learning_study.md.
 control_period: 0.5
 substeps: 25

@@ -273,8 +273,10 @@ def comparison_markdown(spec, baseline=BASELINE, treatments=TREATMENTS, n_resamp
     lines += ['', '### t-tests and the difference of means', '',
               't > 0 when EKF-DQN is higher (the paper puts DQN first, so its t is negative). '
               'One-sided p: alternative "EKF-DQN > DQN". Δ: EKF-DQN mean minus DQN mean, with '
-              'a %d-resample percentile bootstrap 95 %% interval (seed %d).'
-              % (n_resamples, seed), '']
+              'a %d-resample percentile bootstrap 95 %% interval (seed %d). With 5 runs a '
+              'group, percentile bootstrap intervals are narrower than their nominal 95 %% '
+              '(they ignore the small-sample t correction): read them as approximate, the '
+              't-intervals and t-tests as the reference.' % (n_resamples, seed), '']
     rows = []
     for test in data['tests']:
         label = '%s vs %s' % (groups[test['treatment']]['label'],
