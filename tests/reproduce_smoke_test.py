@@ -56,6 +56,11 @@ def test_every_run_trains_and_evaluates_in_parallel(sweep):
         config = yaml.safe_load((folder / 'config.yaml').read_text())
         assert config['features']['target_centres'] == WORLD_TARGETS
         assert config['run']['randomize_start'] and config['features']['target_relative']
+        # ... and records the task it ran on, which a resume must match.
+        environment = json.loads((folder / 'environment.json').read_text())
+        assert environment['simulator/control_period'] == 0.5
+        assert environment['ekf/prediction/period'] == 0.5
+        assert environment['world'] == 'track.yaml' and len(environment['world_sha256']) == 64
     record = json.loads((tmp / 'runs' / 'sweep.json').read_text())
     assert record['runs'] == 4 and record['jobs'] == 2 and record['wall_s'] > 0
     assert record['complete'] and len(record['passes']) == 1
