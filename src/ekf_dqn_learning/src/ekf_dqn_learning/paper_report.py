@@ -429,9 +429,9 @@ def _duration(seconds):
 
 def reproduce_markdown(spec, sweep=None, figures=None, n_resamples=10000, seed=0):
     """The whole reproduce.md: title, sweep record, Table 2, comparison, figure links."""
+    described = ': %s.' % spec.description if spec.description else '.'
     lines = ['# Reproducing Table 2 and Figures 9-12', '',
-             'Spec: `%s`.%s' % (os.path.basename(spec.path),
-                                ' ' + spec.description if spec.description else ''), '',
+             'Spec: `%s`%s' % (os.path.basename(spec.path), described), '',
              sweep_markdown(sweep), '', '## Table 2', '', table2_markdown(spec),
              '## Q-learning', '', qlearning_markdown(spec), '',
              '## EKF-DQN vs DQN', '',
