@@ -5,7 +5,7 @@
   <arg name="datum" default="$(dirname)/../../../config/datum.yaml"/>
   <arg name="mode" default="lockstep"/>
   <arg name="output" default="screen"/>
-  <!-- The stack runs on the simulator's /clock (shared/ARCHITECTURE.md); false for live data. -->
+  <!-- The stack runs on the simulator's /clock (docs/architecture.md); false for live data. -->
   <arg name="use_sim_time" default="true"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <node pkg="ekf_dqn_estimation" type="ekf_node" name="ekf_node" output="$(arg output)" required="true">
