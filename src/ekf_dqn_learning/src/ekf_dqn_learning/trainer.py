@@ -175,14 +175,14 @@ class Trainer:
         if self.environment is None:
             return
         stored = read_json_file(self.run.file(ENVIRONMENT_FILE))
-        if stored is not None and stored != json_safe(self.environment):
-            changed = sorted(k for k in set(stored) | set(self.environment)
-                             if stored.get(k) != json_safe(self.environment).get(k))
-            raise ConfigError(self.run.file(ENVIRONMENT_FILE), 'the run was trained in another '
-                              'environment (%s differ: %s now, %s then), so it cannot be '
-                              'continued here' % (', '.join(changed),
-                                                  {k: self.environment.get(k) for k in changed},
-                                                  {k: stored.get(k) for k in changed}))
+        current = json_safe(self.environment)
+        if stored is None or stored == current:
+            return
+        changed = sorted(k for k in set(stored) | set(current) if stored.get(k) != current.get(k))
+        raise ConfigError(self.run.file(ENVIRONMENT_FILE), 'the run was trained in another '
+                          'environment (%s differ: %s now, %s then), so it cannot be continued '
+                          'here' % (', '.join(changed), {k: current.get(k) for k in changed},
+                                    {k: stored.get(k) for k in changed}))
 
     def _check_resumable_config(self, stored, path):
         current = copy.deepcopy(self.config)
