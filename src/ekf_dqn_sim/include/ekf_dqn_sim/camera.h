@@ -41,8 +41,12 @@ class RayCaster {
  public:
   RayCaster(const WorldConfig& world, const CameraConfig& cam);
   void setPeople(const std::vector<Vec2>& positions);
+  std::size_t peopleCount() const { return people_.size(); }
   // Noise-free render from the robot pose; depth is exact, no range limits.
-  void render(const Pose2D& robot, RgbdFrame& out) const;
+  // `person_mask`, when given, receives per pixel the index of the world person seen
+  // there or -1: the ground truth the safety classifier's labels come from.
+  void render(const Pose2D& robot, RgbdFrame& out,
+              std::vector<int16_t>* person_mask = nullptr) const;
 
  private:
   struct Box {

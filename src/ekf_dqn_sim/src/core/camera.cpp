@@ -57,10 +57,12 @@ void RayCaster::setPeople(const std::vector<Vec2>& positions) {
   }
 }
 
-void RayCaster::render(const Pose2D& robot, RgbdFrame& out) const {
+void RayCaster::render(const Pose2D& robot, RgbdFrame& out,
+                       std::vector<int16_t>* person_mask) const {
   const int W = cam_.width, H = cam_.height;
   out.width = W;
   out.height = H;
+  if (person_mask) person_mask->assign(static_cast<size_t>(W) * H, -1);
   out.rgb.assign(static_cast<size_t>(W) * H * 3, 0);
   out.depth.assign(static_cast<size_t>(W) * H, std::numeric_limits<float>::quiet_NaN());
   const double ct = std::cos(robot.theta), st = std::sin(robot.theta);
@@ -135,6 +137,7 @@ void RayCaster::render(const Pose2D& robot, RgbdFrame& out) const {
     for (int v = 0; v < H; ++v) {
       const double up = -(v - k_.cy) / k_.fy;  // dz per metre of depth
       double best = kInf;
+      int person = -1;
       Rgb color = cam_.background;
       for (const Span& sp : spans) {
         if (sp.s_in >= best) break;
@@ -152,7 +155,7 @@ void RayCaster::render(const Pose2D& robot, RgbdFrame& out) const {
           if (enter > std::min(sp.s_out, z_hi)) continue;
           s_hit = enter;
           f = z_lo > sp.s_in ? 1.0 : sideShade(sp.nx, sp.ny);
-          if (s_hit < best) best = s_hit, color = shade(b.color, f);
+          if (s_hit < best) best = s_hit, color = shade(b.color, f), person = -1;
         } else {
           const Capsule& p = people_[sp.index];
           const double z_in = oz + sp.s_in * up;
@@ -173,6 +176,7 @@ void RayCaster::render(const Pose2D& robot, RgbdFrame& out) const {
           }
           if (s_hit < best) {
             best = s_hit;
+            person = sp.index;
             // A skin-coloured head gives the person detector a shape cue.
             const bool head = oz + s_hit * up > p.h - kHeadHeight;
             color = shade(head ? kSkin : p.color, f);
@@ -183,6 +187,7 @@ void RayCaster::render(const Pose2D& robot, RgbdFrame& out) const {
         const double s_floor = -oz / up;
         if (s_floor < best) {
           best = s_floor;
+          person = -1;
           color = floor_;
           for (size_t i = 0; i < discs_.size(); ++i) {
             if (s_floor >= disc_in[i] && s_floor <= disc_out[i]) {
@@ -194,6 +199,7 @@ void RayCaster::render(const Pose2D& robot, RgbdFrame& out) const {
       }
       const size_t idx = static_cast<size_t>(v) * W + u;
       if (best < kInf) out.depth[idx] = static_cast<float>(best);
+      if (person_mask) (*person_mask)[idx] = static_cast<int16_t>(person);
       out.rgb[idx * 3 + 0] = color[0];
       out.rgb[idx * 3 + 1] = color[1];
       out.rgb[idx * 3 + 2] = color[2];

@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.10)
+project(ekf_dqn_safety)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS
+  ekf_dqn_msgs
+  ekf_dqn_sim
+  geometry_msgs
+  roscpp
+  sensor_msgs
+)
+find_package(OpenCV REQUIRED COMPONENTS core dnn)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES safety_core safety_dataset
+  CATKIN_DEPENDS ekf_dqn_msgs ekf_dqn_sim geometry_msgs roscpp sensor_msgs
+)
+
+# ROS-free core: preprocessing, cv::dnn inference, braking policy, lockstep gate.
+add_library(safety_core
+  src/core/braking_policy.cpp
+  src/core/classifier.cpp
+  src/core/model_info.cpp
+  src/core/preprocess.cpp
+)
+target_include_directories(safety_core PUBLIC include)
+target_include_directories(safety_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(safety_core PUBLIC ${OpenCV_LIBS} yaml-cpp)
+
+# ROS-free dataset generator on the simulator's camera model (sim_core).
+add_library(safety_dataset
+  src/dataset/dataset.cpp
+  src/dataset/dataset_io.cpp
+)
+target_include_directories(safety_dataset PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(safety_dataset PUBLIC ${catkin_LIBRARIES} yaml-cpp)
+
+add_executable(make_dataset src/tools/make_dataset.cpp)
+target_link_libraries(make_dataset safety_dataset)
+
+install(TARGETS safety_core safety_dataset make_dataset
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY models launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+catkin_python_setup()
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+add_executable(safety_node
+  src/node/main.cpp
+  src/node/safety_ros.cpp
+  src/node/strict_params.cpp
+)
+add_dependencies(safety_node ${catkin_EXPORTED_TARGETS})
+target_link_libraries(safety_node safety_core ${catkin_LIBRARIES})
+install(TARGETS safety_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/train_classifier.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(GTest REQUIRED)
+  get_filename_component(_pkg_real "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  get_filename_component(_repo "${_pkg_real}/../.." ABSOLUTE)
+  catkin_add_gtest(test_safety_core
+    test/test_braking_policy.cpp
+    test/test_tick_gate.cpp
+    test/test_frame_pairer.cpp
+    test/test_preprocess.cpp
+    test/test_classifier.cpp
+  )
+  target_link_libraries(test_safety_core safety_core GTest::gtest_main)
+  target_compile_definitions(test_safety_core PRIVATE MODEL_DIR="${_pkg_real}/models")
+  catkin_add_gtest(test_safety_dataset test/test_dataset.cpp test/test_model_accuracy.cpp)
+  target_link_libraries(test_safety_dataset safety_dataset safety_core GTest::gtest_main)
+  target_compile_definitions(test_safety_dataset PRIVATE MODEL_DIR="${_pkg_real}/models"
+    REPO_DIR="${_repo}")
+endif()

@@ -1,0 +1,30 @@
+// Reading the camera block of config/sensors.yaml and writing a dataset folder
+// (rgb.u8, depth.f32, labels.csv, meta.yaml) that training/dataset_io.py reads.
+#pragma once
+
+#include <fstream>
+#include <string>
+
+#include "ekf_dqn_safety/dataset.h"
+
+namespace ekf_dqn_safety {
+
+// The `camera:` block of a sensors.yaml, so a dataset matches the deployed camera.
+// Throws std::runtime_error naming the file and key on a bad or missing value.
+ekf_dqn_sim::CameraConfig loadCameraConfig(const std::string& sensors_yaml);
+
+class DatasetWriter {
+ public:
+  // Creates `dir` (and parents); throws std::runtime_error when it cannot.
+  explicit DatasetWriter(const std::string& dir);
+  void add(int index, const LabelledFrame& f);
+  // meta.yaml, last, so a folder without it is known to be incomplete.
+  void finish(const DatasetConfig& cfg, const DatasetStats& stats,
+              const std::string& command_line);
+
+ private:
+  std::string dir_;
+  std::ofstream rgb_, depth_, labels_;
+};
+
+}  // namespace ekf_dqn_safety

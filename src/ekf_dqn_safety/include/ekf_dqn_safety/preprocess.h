@@ -1,0 +1,31 @@
+// One RGB-D frame to the network's input blob, exactly as training/preprocess.py does it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "ekf_dqn_safety/model_info.h"
+
+namespace ekf_dqn_safety {
+
+// A frame as the camera driver delivers it: rgb8 and 32FC1 metres (NaN = no reading).
+struct FrameView {
+  int width = 0, height = 0;
+  std::string rgb_encoding, depth_encoding;
+  const std::uint8_t* rgb = nullptr;
+  std::size_t rgb_step = 0;  // bytes per row
+  const float* depth = nullptr;
+  std::size_t depth_step = 0;  // bytes per row
+};
+
+// Why a frame cannot be classified (wrong size or encoding, no valid depth at all), or
+// nothing when it can.
+std::optional<std::string> frameProblem(const FrameView& f, const ModelInfo& m);
+
+// NCHW float blob 1 x 4 x H x W. The frame must have passed frameProblem().
+cv::Mat makeBlob(const FrameView& f, const ModelInfo& m);
+
+}  // namespace ekf_dqn_safety

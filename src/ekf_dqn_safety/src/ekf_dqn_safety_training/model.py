@@ -1,0 +1,49 @@
+"""The classifier: an image backbone whose first convolution takes 4 channels (RGB-D)."""
+import torch
+import torchvision
+
+ARCHS = ('mobilenet_v2', 'resnet18', 'resnet50')
+
+
+def widen_first_conv(conv):
+    """The same convolution with a 4th (depth) input channel; pretrained RGB filters are
+    kept and the depth filter starts as their mean, as is usual when adding a channel."""
+    wide = torch.nn.Conv2d(4, conv.out_channels, conv.kernel_size, conv.stride, conv.padding,
+                           bias=conv.bias is not None)
+    with torch.no_grad():
+        wide.weight[:, :3] = conv.weight
+        wide.weight[:, 3] = conv.weight.mean(dim=1)
+        if conv.bias is not None:
+            wide.bias.copy_(conv.bias)
+    return wide
+
+
+def build(arch, pretrained_weights=None):
+    """arch in ARCHS. pretrained_weights: a torchvision state dict path (MobileNetV2 only);
+    without it every weight is randomly initialised (trained from scratch)."""
+    if arch not in ARCHS:
+        raise ValueError('arch must be one of %s, got %r' % (', '.join(ARCHS), arch))
+    if arch == 'mobilenet_v2':
+        net = torchvision.models.mobilenet_v2()
+        if pretrained_weights:
+            net.load_state_dict(torch.load(pretrained_weights, map_location='cpu'))
+        net.features[0][0] = widen_first_conv(net.features[0][0])
+        net.classifier[1] = torch.nn.Linear(net.last_channel, 2)
+        return net
+    if pretrained_weights:
+        raise ValueError('no pretrained weights are available here for %s' % arch)
+    net = getattr(torchvision.models, arch)()
+    net.conv1 = widen_first_conv(net.conv1)
+    net.fc = torch.nn.Linear(net.fc.in_features, 2)
+    return net
+
+
+class WithSoftmax(torch.nn.Module):
+    """What is exported: class probabilities (not near, near) instead of logits."""
+
+    def __init__(self, net):
+        super().__init__()
+        self.net = net
+
+    def forward(self, x):
+        return torch.softmax(self.net(x), dim=1)
