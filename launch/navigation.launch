@@ -1,6 +1,7 @@
 <launch>
-  <!-- The whole stack, headless: simulator (lockstep) + EKF + learner.
-       roslaunch launch/navigation.launch algo:=dqn seed:=3 episodes:=50 -->
+  <!-- The whole stack, headless: simulator (lockstep) + EKF + learner (+ safety node).
+       roslaunch launch/navigation.launch algo:=dqn seed:=3 episodes:=50
+       roslaunch launch/navigation.launch safety:=true world:=$PWD/config/worlds/track_people.yaml -->
   <arg name="algo" default="ekf_dqn_p1" doc="config/learner/ALGO.yaml"/>
   <arg name="seed" default="-1" doc="run seed; -1 keeps the config's"/>
   <arg name="episodes" default="0" doc="training episodes; 0 keeps the config's"/>
@@ -10,39 +11,38 @@
   <arg name="resume" default="false" doc="continue runs/RUN_NAME/ from its last checkpoint"/>
   <arg name="overwrite" default="false" doc="start runs/RUN_NAME/ afresh if it exists"/>
   <arg name="mode" default="train" doc="train | evaluate"/>
+  <arg name="checkpoint" default="" doc="evaluate: this checkpoint instead of the run's own"/>
   <arg name="learner" default="true" doc="false: only simulator + EKF (tests drive them)"/>
   <arg name="ekf" default="true" doc="false: no EKF (DQN and Q-learning do not need it)"/>
   <arg name="task" default="default"
        doc="config/tasks/TASK/: control tick and EKF horizon period (default: 0.5 s; paper: 0.1 s)"/>
-  <arg name="world" default="$(dirname)/../config/worlds/track.yaml"/>
+  <arg name="world" default="$(dirname)/../config/worlds/track.yaml"
+       doc="a world file, e.g. config/worlds/track_people.yaml (people walking)"/>
   <arg name="config_dir" default="$(dirname)/../config"/>
   <arg name="runs_root" default="$(dirname)/../runs"/>
   <arg name="record" default="false" doc="rosbag of the run into runs/RUN_NAME/run.bag"/>
   <arg name="output" default="log"/>
 
-  <param name="/use_sim_time" value="true"/>
+  <arg name="safety" default="false"
+       doc="true: the camera safety node gates the learner's command (nav/cmd_vel -> cmd_vel)"/>
+  <arg name="safety_enabled" default="true" doc="false: the safety node passes every command"/>
 
-  <node pkg="ekf_dqn_sim" type="simulator_node" name="simulator" output="$(arg output)"
-        required="true">
-    <rosparam file="$(arg config_dir)/sim.yaml" command="load"/>
-    <rosparam file="$(arg config_dir)/robot.yaml" command="load"/>
-    <rosparam file="$(arg config_dir)/sensors.yaml" command="load"/>
-    <rosparam file="$(arg config_dir)/datum.yaml" command="load"/>
-    <rosparam file="$(arg config_dir)/tasks/$(arg task)/simulator.yaml" command="load"/>
-    <param name="world_file" value="$(arg world)"/>
-    <param name="mode" value="lockstep"/>
-    <!-- No safety node in this stack: the learner's command drives the base directly. -->
-    <remap from="cmd_vel" to="nav/cmd_vel"/>
-  </node>
+  <!-- With the safety node, the base and the EKF obey its gated cmd_vel; without it, the
+       learner's nav/cmd_vel directly. -->
+  <include file="$(dirname)/sim_ekf.launch">
+    <arg name="task" value="$(arg task)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="config_dir" value="$(arg config_dir)"/>
+    <arg name="ekf" value="$(arg ekf)"/>
+    <arg name="cmd_vel" value="$(eval 'cmd_vel' if arg('safety') else 'nav/cmd_vel')"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
 
-  <node if="$(arg ekf)" pkg="ekf_dqn_estimation" type="ekf_node" name="ekf" output="$(arg output)"
-        required="true">
-    <rosparam file="$(arg config_dir)/ekf.yaml" command="load"/>
-    <rosparam file="$(arg config_dir)/tasks/$(arg task)/ekf.yaml" command="load"/>
-    <rosparam file="$(arg config_dir)/datum.yaml" command="load"/>
-    <param name="mode" value="lockstep"/>
-    <remap from="cmd_vel" to="nav/cmd_vel"/>
-  </node>
+  <include if="$(arg safety)" file="$(dirname)/safety.launch">
+    <arg name="enabled" value="$(arg safety_enabled)"/>
+    <arg name="config_dir" value="$(arg config_dir)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
 
   <node if="$(arg learner)" pkg="ekf_dqn_learning" type="learner_node" name="learner"
         output="screen" required="true">
@@ -60,6 +60,8 @@
     <param name="resume" value="$(arg resume)"/>
     <param name="overwrite" value="$(arg overwrite)"/>
     <param name="mode" value="$(arg mode)"/>
+    <param name="checkpoint" value="$(arg checkpoint)"/>
+    <param name="safety" value="$(arg safety)"/>
   </node>
 
   <!-- The bag goes beside the run's CSV; the folder may not exist yet when this starts. -->
@@ -68,5 +70,6 @@
         launch-prefix="bash -c 'mkdir -p $(arg bag_dir) &amp;&amp; exec &quot;$0&quot; &quot;$@&quot;'"
         args="-O $(arg bag_dir)/run.bag --lz4
               /clock gps/fix imu/data wheel_odom sonar ground_truth/odom mission/status
-              initialpose ekf/odom ekf/prediction nav/cmd_vel learner/episode tf tf_static"/>
+              initialpose ekf/odom ekf/prediction nav/cmd_vel cmd_vel safety/status learner/episode
+              tf tf_static"/>
 </launch>

@@ -29,6 +29,13 @@ section "EKF core (targets: predict + update <= 10 us, P = 2 prediction <= 5 us)
 section "EKF node throughput, event mode (target >= 5000 msgs/s, none dropped)"
 /usr/bin/python3 src/ekf_dqn_estimation/bench/node_throughput.py || status=1
 
+section "safety classifier, cv::dnn per frame (target <= 5 ms median)"
+"$lib/ekf_dqn_safety/safety_bench" src/ekf_dqn_safety/models/person_near.yaml config/sensors.yaml ||
+  status=1
+
+section "safety node latency, frame + command to gated command (target <= 10 ms), stack ticks/s"
+/usr/bin/python3 src/ekf_dqn_safety/bench/node_latency.py || status=1
+
 section "learner step without ROS (act + observe, one batch-64 update)"
 (cd src/ekf_dqn_learning/src && /usr/bin/python3 -m ekf_dqn_learning.bench) || status=1
 

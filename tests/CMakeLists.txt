@@ -13,6 +13,8 @@ catkin_install_python(
   nodes/test_ekf_bag.py
   nodes/test_learner_failure.py
   nodes/test_learner_runs.py
+  nodes/test_safety_gate.py
+  nodes/test_safety_stack.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

@@ -28,7 +28,7 @@ add_library(safety_core
   src/core/preprocess.cpp
 )
 target_include_directories(safety_core PUBLIC include)
-target_include_directories(safety_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+# OpenCV's imported targets carry their include paths to whoever links safety_core.
 target_link_libraries(safety_core PUBLIC ${OpenCV_LIBS} yaml-cpp)
 
 # ROS-free dataset generator on the simulator's camera model (sim_core).
@@ -36,19 +36,23 @@ add_library(safety_dataset
   src/dataset/dataset.cpp
   src/dataset/dataset_io.cpp
 )
-target_include_directories(safety_dataset PUBLIC include ${catkin_INCLUDE_DIRS})
+target_include_directories(safety_dataset PUBLIC include)
+target_include_directories(safety_dataset SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(safety_dataset PUBLIC ${catkin_LIBRARIES} yaml-cpp)
 
 add_executable(make_dataset src/tools/make_dataset.cpp)
 target_link_libraries(make_dataset safety_dataset)
 
-install(TARGETS safety_core safety_dataset make_dataset
+add_executable(safety_bench bench/safety_bench.cpp)
+target_link_libraries(safety_bench safety_dataset safety_core)
+
+install(TARGETS make_dataset safety_bench safety_core safety_dataset
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY models launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 catkin_python_setup()
 
@@ -62,7 +66,7 @@ add_executable(safety_node
 add_dependencies(safety_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(safety_node safety_core ${catkin_LIBRARIES})
 install(TARGETS safety_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-catkin_install_python(PROGRAMS scripts/train_classifier.py
+catkin_install_python(PROGRAMS bench/node_latency.py scripts/train_classifier.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -78,7 +82,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_classifier.cpp
   )
   target_link_libraries(test_safety_core safety_core GTest::gtest_main)
-  target_compile_definitions(test_safety_core PRIVATE MODEL_DIR="${_pkg_real}/models")
+  target_compile_definitions(test_safety_core PRIVATE MODEL_DIR="${_pkg_real}/models"
+    FIXTURES="${_pkg_real}/test/fixtures")
   catkin_add_gtest(test_safety_dataset test/test_dataset.cpp test/test_model_accuracy.cpp)
   target_link_libraries(test_safety_dataset safety_dataset safety_core GTest::gtest_main)
   target_compile_definitions(test_safety_dataset PRIVATE MODEL_DIR="${_pkg_real}/models"

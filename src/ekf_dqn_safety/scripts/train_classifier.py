@@ -41,9 +41,9 @@ def main():
         if args.arch:
             cfg['arch'] = args.arch
             cfg['pretrained'] = cfg['pretrained'] and args.arch == 'mobilenet_v2'
+        command = ' '.join(['src/ekf_dqn_safety/scripts/train_classifier.py'] + sys.argv[1:])
         pipeline.run(cfg, ROOT, args.work, args.out, args.make_dataset, args.resume,
-                     log=log, command=' '.join(['src/ekf_dqn_safety/scripts/train_classifier.py'] +
-                                      sys.argv[1:]))
+                     log=log, command=command)
     except (pipeline.PipelineError, OSError, yaml.YAMLError) as e:
         sys.exit('train_classifier: %s' % e)
 

@@ -13,13 +13,19 @@ BrakingPolicy policy(double threshold = 0.5, int clear = 2, double timeout = 1.0
 }
 }  // namespace
 
-TEST(BrakingPolicy, BrakesUntilTheFirstClearFrames) {
+TEST(BrakingPolicy, BrakesUntilTheFirstFrameAndReleasesOnAClearOne) {
   auto p = policy();
   EXPECT_TRUE(p.forCommand(0.0).braking);
   EXPECT_EQ(p.current().reason, "no frame yet");
-  EXPECT_TRUE(p.onFrame(0.1, 0.1).braking);  // 1 of 2 clear frames
+  EXPECT_FALSE(p.onFrame(0.1, 0.1).braking);
+  EXPECT_FALSE(p.forCommand(0.1).braking);
+}
+
+TEST(BrakingPolicy, APersonInTheFirstFrameNeedsTheFullRunOfClearFrames) {
+  auto p = policy();
+  EXPECT_TRUE(p.onFrame(0.0, 0.9).braking);
+  EXPECT_TRUE(p.onFrame(0.1, 0.1).braking);
   EXPECT_FALSE(p.onFrame(0.2, 0.1).braking);
-  EXPECT_FALSE(p.forCommand(0.2).braking);
 }
 
 TEST(BrakingPolicy, ThresholdIsInclusive) {

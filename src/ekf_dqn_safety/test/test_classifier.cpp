@@ -45,9 +45,22 @@ TEST(Classifier, MissingUnreadableOrWrongShapeModelFailsAtStartUp) {
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot be read as ONNX"), std::string::npos);
   }
-  ModelInfo tiny = m;  // the graph is fine, the promised input is not what it takes
-  tiny.width = 9, tiny.height = 9;
-  EXPECT_THROW(PersonClassifier c(tiny), ModelError);
+  ModelInfo rgb_only = m;
+  rgb_only.onnx_path = FIXTURES "/three_channel.onnx";
+  try {
+    PersonClassifier c(rgb_only);
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not take a 1x4x60x80 input"), std::string::npos);
+  }
+  ModelInfo five = m;
+  five.onnx_path = FIXTURES "/five_classes.onnx";
+  try {
+    PersonClassifier c(five);
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("gives 5 outputs"), std::string::npos);
+  }
 }
 
 TEST(ModelInfo, RejectsBrokenDescriptions) {

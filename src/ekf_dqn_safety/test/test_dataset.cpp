@@ -42,8 +42,8 @@ TEST(Dataset, BalancedAndLabelledFromTheRender) {
       // A near frame shows a person within near_distance, enough of them to see.
       EXPECT_GE(f.nearest_distance, cfg.min_distance - 1e-9) << i;
       EXPECT_LE(f.nearest_distance, cfg.near_distance) << i;
-      EXPECT_GE(f.nearest_pixels, cfg.min_visible_fraction * cfg.camera.width *
-                                      cfg.camera.height) << i;
+      EXPECT_GE(f.nearest_pixels, cfg.min_visible_fraction * cfg.camera.width * cfg.camera.height)
+          << i;
     } else if (f.nearest_distance >= 0) {
       EXPECT_TRUE(f.nearest_distance > cfg.near_distance || f.scene != Scene::kNear) << i;
     }

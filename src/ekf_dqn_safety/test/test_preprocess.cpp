@@ -59,8 +59,8 @@ TEST(Preprocess, MissingDepthIsZeroBeforeNormalising) {
   FrameView f{2, 1, "rgb8", "32FC1", rgb.data(), 6, depth.data(), 8};
   const cv::Mat b = makeBlob(f, m);
   const float* x = b.ptr<float>();
-  EXPECT_FLOAT_EQ(x[0], 1.0f);          // r of pixel 0
-  EXPECT_FLOAT_EQ(x[4], 0.2f);          // b of pixel 0
-  EXPECT_FLOAT_EQ(x[6], -2.0f);         // depth NaN -> 0 -> (0 - 0.5) / 0.25
-  EXPECT_FLOAT_EQ(x[7], 2.0f);          // depth clipped to 4 m -> 1 -> 2
+  EXPECT_FLOAT_EQ(x[0], 1.0f);   // r of pixel 0
+  EXPECT_FLOAT_EQ(x[4], 0.2f);   // b of pixel 0
+  EXPECT_FLOAT_EQ(x[6], -2.0f);  // depth NaN -> 0 -> (0 - 0.5) / 0.25
+  EXPECT_FLOAT_EQ(x[7], 2.0f);   // depth clipped to 4 m -> 1 -> 2
 }

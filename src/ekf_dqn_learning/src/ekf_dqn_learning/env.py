@@ -51,5 +51,6 @@ class MissionEnv(Env):
             'hit_person': mission.termination == TERM_PERSON,
             'timeout': mission.termination == TERM_TIMEOUT,
             'targets_reached': mission.targets_reached,
+            'safety_braked': obs.safety_braked,
         }
         return obs, self.reward_fn(mission), bool(mission.done), info

@@ -25,6 +25,7 @@ class EpisodeRecord:
     mean_q: float         # mean over the steps of max_a Q(s, a)
     sim_s: float
     wall_s: float
+    safety_braked_ticks: int = 0  # ticks whose command the safety node replaced by zero
 
     @property
     def steps_per_s(self):
@@ -88,6 +89,8 @@ class RunMetrics:
             'collisions': int(sum(r.collision for r in self.records)),
             'person_hits': int(sum(r.hit_person for r in self.records)),
             'timeouts': int(sum(r.timeout for r in self.records)),
+            'safety_braked_episodes': int(sum(r.safety_braked_ticks > 0 for r in self.records)),
+            'safety_braked_ticks': int(sum(r.safety_braked_ticks for r in self.records)),
             'total_steps': int(total_steps),
             'sim_s': float(sum(r.sim_s for r in self.records)),
             'wall_s': float(total_wall),

@@ -69,6 +69,9 @@ class Observation:
     yaw: float = 0.0
     sonar_ranges: Optional[Tuple[float, ...]] = None  # m, the 16 P3-DX sonars in ring order
     predictions: List[PredictedState] = field(default_factory=list)
+    # The safety node replaced the command applied over the tick that ended at t_k by a
+    # zero command (always False without a safety node).
+    safety_braked: bool = False
 
 
 def yaw_from_quaternion(x, y, z, w):

@@ -17,8 +17,8 @@ from .errors import CheckpointError
 from .metrics import EpisodeRecord, json_safe
 
 CSV_COLUMNS = ('episode', 'steps', 'return', 'success', 'targets_reached', 'collision',
-               'hit_person', 'timeout', 'epsilon', 'mean_loss', 'mean_q', 'sim_s', 'wall_s',
-               'steps_per_s')
+               'hit_person', 'timeout', 'safety_braked', 'safety_braked_ticks', 'epsilon',
+               'mean_loss', 'mean_q', 'sim_s', 'wall_s', 'steps_per_s')
 WALL_CLOCK_COLUMNS = ('wall_s', 'steps_per_s')
 CHECKPOINT_FORMAT = 1
 _CHECKPOINT_PATTERN = re.compile(r'checkpoint_(\d+)\.pt$')
@@ -28,7 +28,8 @@ def format_csv_row(record):
     # repr-exact floats: two runs with the same seed must produce byte-identical files.
     return [record.episode, record.steps, repr(float(record.episode_return)),
             int(record.success), record.targets_reached, int(record.collision),
-            int(record.hit_person), int(record.timeout), repr(float(record.epsilon)),
+            int(record.hit_person), int(record.timeout), int(record.safety_braked_ticks > 0),
+            int(record.safety_braked_ticks), repr(float(record.epsilon)),
             repr(float(record.mean_loss)), repr(float(record.mean_q)),
             repr(round(float(record.sim_s), 9)), '%.6f' % record.wall_s,
             '%.3f' % record.steps_per_s]

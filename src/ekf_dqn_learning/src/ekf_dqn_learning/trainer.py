@@ -239,6 +239,7 @@ class Trainer:
         steps = 0
         episode_return = 0.0
         q_sum = 0.0
+        braked_ticks = 0
         info = {}
         done = False
         while not done:
@@ -257,6 +258,7 @@ class Trainer:
             next_state = self.features.extract(obs)
             steps += 1
             episode_return += reward
+            braked_ticks += int(bool(info.get('safety_braked', False)))
             t_learn = time.perf_counter()
             if learn:
                 # A timeout is not a property of the state, so it may bootstrap instead.
@@ -280,7 +282,8 @@ class Trainer:
             hit_person=bool(info.get('hit_person', False)),
             timeout=bool(info.get('timeout', False)), epsilon=float(epsilon),
             mean_loss=mean_loss, mean_q=q_sum / steps if steps else float('nan'),
-            sim_s=float(obs.stamp - sim_start), wall_s=time.perf_counter() - wall_start)
+            sim_s=float(obs.stamp - sim_start), wall_s=time.perf_counter() - wall_start,
+            safety_braked_ticks=braked_ticks)
 
     # --------------------------------------------------------------- evaluation
 

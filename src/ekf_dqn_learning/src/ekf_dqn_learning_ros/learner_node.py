@@ -66,7 +66,8 @@ class LearnerNode:
             randomize_start=rospy.get_param('~randomize_start',
                                             self.config['run']['randomize_start']),
             step_timeout=rospy.get_param('~step_timeout', 5.0),
-            connect_timeout=rospy.get_param('~connect_timeout', 30.0))
+            connect_timeout=rospy.get_param('~connect_timeout', 30.0),
+            safety=rospy.get_param('~safety', False))
         self.episode_pub = rospy.Publisher('learner/episode', EpisodeSummary, queue_size=10,
                                            latch=True)
         runs_root = os.path.abspath(rospy.get_param('~runs_root', 'runs'))

@@ -5,8 +5,11 @@ stamped t_k, then wait for tick k+1. A tick is taken only when it is complete (s
 ekf_dqn_learning.tick_sync), so what the learner sees never depends on message timing.
 If no complete tick arrives within `step_timeout` wall seconds, the environment raises
 SimulatorLost naming what it still waits for, instead of hanging.
+With a safety node (`safety=True`) each step also waits for the node's safety/status of
+the command it sent, to record whether the command was replaced by a zero command.
 """
 
+import threading
 import time
 
 import rosgraph
@@ -19,13 +22,14 @@ from ekf_dqn_learning.env import MissionEnv
 from ekf_dqn_learning.errors import ObservationError
 from ekf_dqn_learning.geodesy import EnuFrame
 from ekf_dqn_learning.tick_sync import STATUS_TOPIC, SharedTickAssembler
-from ekf_dqn_msgs.msg import MissionStatus, StatePrediction
+from ekf_dqn_msgs.msg import MissionStatus, SafetyStatus, StatePrediction
 from ekf_dqn_msgs.srv import ResetEpisode
 
 from . import conversions
 
 GPS, IMU, ODOM, START, SONAR = 'gps/fix', 'imu/data', 'wheel_odom', 'initialpose', 'sonar'
 PREDICTION = 'ekf/prediction'
+SAFETY_STATUS = 'safety/status'
 
 
 class SimulatorLost(RuntimeError):
@@ -36,7 +40,7 @@ class LockstepEnv(MissionEnv):
 
     def __init__(self, actions, datum, reward_fn, need_prediction, need_sonar=False,
                  randomize_start=False, step_timeout=5.0, connect_timeout=30.0,
-                 reset_attempts=3):
+                 reset_attempts=3, safety=False):
         super().__init__(reward_fn)
         self.actions = actions
         self.enu = EnuFrame(datum['latitude'], datum['longitude'], datum['altitude'])
@@ -64,6 +68,12 @@ class LockstepEnv(MissionEnv):
             self._subs.append(self._subscribe(PREDICTION, StatePrediction))
         if need_sonar:
             self._subs.append(self._subscribe(SONAR, PointCloud2))
+        self.safety = safety
+        self._braked = {}  # command stamp (ns) -> the safety node braked it
+        self._braked_ready = threading.Condition()
+        if safety:
+            self._subs.append(rospy.Subscriber(SAFETY_STATUS, SafetyStatus, self._on_safety,
+                                               queue_size=100, tcp_nodelay=True))
         self._cmd = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10,
                                     tcp_nodelay=True)
         self._reset = None
@@ -74,6 +84,30 @@ class LockstepEnv(MissionEnv):
         def store(msg):
             self._assembler.add(topic, conversions.stamp_ns(msg.header.stamp), msg)
         return rospy.Subscriber(topic, msg_type, store, queue_size=100, tcp_nodelay=True)
+
+    def _on_safety(self, msg):
+        with self._braked_ready:
+            self._braked[conversions.stamp_ns(msg.header.stamp)] = bool(msg.braking)
+            self._braked_ready.notify_all()
+
+    def _safety_braked(self, stamp_ns):
+        """Whether the safety node zeroed our command stamped `stamp_ns` (its status for a
+        command is published before the gated command, so it is here or on its way)."""
+        if not self.safety:
+            return False
+        deadline = time.monotonic() + self.step_timeout
+        with self._braked_ready:
+            while stamp_ns not in self._braked:
+                left = deadline - time.monotonic()
+                if left <= 0 or rospy.is_shutdown():
+                    raise SimulatorLost('no safety/status for the command stamped %d ns within '
+                                        '%.1f s: did safety_node die?'
+                                        % (stamp_ns, self.step_timeout))
+                self._braked_ready.wait(min(left, 0.1))
+            braked = self._braked.pop(stamp_ns)
+            for old in [s for s in self._braked if s < stamp_ns]:
+                del self._braked[old]
+        return braked
 
     def _on_status(self, msg):
         self._assembler.add_status(conversions.stamp_ns(msg.header.stamp), msg, msg.sensors)
@@ -166,14 +200,18 @@ class LockstepEnv(MissionEnv):
         cmd.twist.linear.x = v
         cmd.twist.angular.z = omega
         self._cmd.publish(cmd)
+        sent_ns = self._stamp_ns
         tick = self._wait_tick(self._stamp_ns, 'tick after %d ns' % self._stamp_ns)
+        braked = self._safety_braked(sent_ns)
         status = tick.status
         if status.episode != self._episode or status.tick != self._tick + 1:
             # Someone else reset or drove the simulator: the transition would be a lie.
             raise SimulatorLost('expected tick %d of episode %d after our command, got tick %d '
                                 'of episode %d: is another node driving the simulator?'
                                 % (self._tick + 1, self._episode, status.tick, status.episode))
-        return self._observe(tick)
+        obs = self._observe(tick)
+        obs.safety_braked = braked
+        return obs
 
     # ------------------------------------------------------------------ internals
 

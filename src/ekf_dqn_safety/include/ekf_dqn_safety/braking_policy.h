@@ -1,6 +1,7 @@
 // When to cut the motors: brake on p(person near) >= threshold, release only after
 // `clear_frames` clear frames in a row, and brake when frames stop coming or cannot be
-// classified (fail-safe). Time is the stamps' time (sim time in the stack).
+// classified (fail-safe). Until the first frame it brakes too; that first frame, if clear,
+// releases at once. Time is the stamps' time (sim time in the stack).
 #pragma once
 
 #include <cstdint>
@@ -38,6 +39,7 @@ class BrakingPolicy {
   Decision current_;
   std::string cause_;  // what started the current brake
   int clear_run_ = 0;
+  bool starting_ = true;  // no frame yet since construction or reset()
   std::optional<double> last_good_frame_;
 };
 

@@ -19,8 +19,7 @@ class DatasetWriter {
   explicit DatasetWriter(const std::string& dir);
   void add(int index, const LabelledFrame& f);
   // meta.yaml, last, so a folder without it is known to be incomplete.
-  void finish(const DatasetConfig& cfg, const DatasetStats& stats,
-              const std::string& command_line);
+  void finish(const DatasetConfig& cfg, const DatasetStats& stats, const std::string& command_line);
 
  private:
   std::string dir_;

@@ -15,14 +15,12 @@ class FramePairer {
   explicit FramePairer(std::size_t max_pending = 16) : max_pending_(max_pending) {}
 
   std::optional<std::pair<Rgb, Depth>> addRgb(std::int64_t stamp, const Rgb& rgb) {
-    return add(stamp, rgb, rgbs_, depths_, [](const Rgb& r, const Depth& d) {
-      return std::make_pair(r, d);
-    });
+    return add(stamp, rgb, rgbs_, depths_,
+               [](const Rgb& r, const Depth& d) { return std::make_pair(r, d); });
   }
   std::optional<std::pair<Rgb, Depth>> addDepth(std::int64_t stamp, const Depth& depth) {
-    return add(stamp, depth, depths_, rgbs_, [](const Depth& d, const Rgb& r) {
-      return std::make_pair(r, d);
-    });
+    return add(stamp, depth, depths_, rgbs_,
+               [](const Depth& d, const Rgb& r) { return std::make_pair(r, d); });
   }
   std::size_t dropped() const { return dropped_; }
 

@@ -18,7 +18,7 @@ class TickGate {
   struct Released {
     StampNs stamp;
     Command command;
-    bool frame_missing;    // the manifest listed the camera, its frame never came
+    bool frame_missing;     // the manifest listed the camera, its frame never came
     bool manifest_missing;  // no manifest for this stamp within the wait
   };
 

@@ -18,12 +18,14 @@ BrakingPolicy::BrakingPolicy(BrakingConfig c) : cfg_(c) {
 void BrakingPolicy::reset() {
   current_ = {true, "no frame yet"};
   cause_ = current_.reason;
-  // Nothing seen yet counts as a brake that needs a full run of clear frames to release.
   clear_run_ = 0;
+  // Before the first frame there is no person to wait out: one clear frame releases.
+  starting_ = true;
   last_good_frame_.reset();
 }
 
 void BrakingPolicy::brake(const std::string& why) {
+  starting_ = false;
   current_ = {true, why};
   cause_ = why;
   clear_run_ = 0;
@@ -31,6 +33,8 @@ void BrakingPolicy::brake(const std::string& why) {
 
 Decision BrakingPolicy::onFrame(double stamp, double p_near) {
   last_good_frame_ = stamp;
+  const bool first = starting_;
+  starting_ = false;
   if (!std::isfinite(p_near) || p_near >= cfg_.threshold) {
     brake(std::isfinite(p_near) ? "person near" : "classifier gave no number");
     return current_;
@@ -39,7 +43,7 @@ Decision BrakingPolicy::onFrame(double stamp, double p_near) {
     current_.reason = "clear";
     return current_;
   }
-  if (++clear_run_ >= cfg_.clear_frames) {
+  if (first || ++clear_run_ >= cfg_.clear_frames) {
     current_ = {false, "released"};
   } else {
     current_.reason = "clearing " + std::to_string(clear_run_) + "/" +

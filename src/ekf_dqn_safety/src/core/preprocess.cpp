@@ -36,8 +36,8 @@ cv::Mat makeBlob(const FrameView& f, const ModelInfo& m) {
       for (int c = 0; c < 3; ++c)
         out[c * plane + i] = (rgb[3 * u + c] / 255.0f - m.mean[c]) / m.std[c];
       const float d = depth[u];
-      const float x = std::isfinite(d) ? std::min(std::max(d, 0.0f), m.depth_clip) / m.depth_clip
-                                       : 0.0f;
+      const float x =
+          std::isfinite(d) ? std::min(std::max(d, 0.0f), m.depth_clip) / m.depth_clip : 0.0f;
       out[3 * plane + i] = (x - m.mean[3]) / m.std[3];
     }
   }

@@ -25,7 +25,9 @@ constexpr double kDeg = kPi / 180.0;
 constexpr double kRobotRadius = 0.32;
 constexpr int kMaxAttempts = 200;
 
-double uniform(Rng& r, double a, double b) { return std::uniform_real_distribution<double>(a, b)(r); }
+double uniform(Rng& r, double a, double b) {
+  return std::uniform_real_distribution<double>(a, b)(r);
+}
 int uniformInt(Rng& r, int a, int b) { return std::uniform_int_distribution<int>(a, b)(r); }
 Rgb randomColor(Rng& r, int lo, int hi) {
   return {static_cast<uint8_t>(uniformInt(r, lo, hi)), static_cast<uint8_t>(uniformInt(r, lo, hi)),
@@ -136,7 +138,8 @@ WorldConfig randomRoom(std::uint64_t seed) {
     BoxSpec b;
     b.name = "obstacle_" + std::to_string(i);
     b.center = {uniform(r, -width / 2, width / 2), uniform(r, -depth / 2, depth / 2)};
-    b.size_x = uniform(r, 0.2, 1.6), b.size_y = uniform(r, 0.2, 1.0), b.size_z = uniform(r, 0.3, 1.2);
+    b.size_x = uniform(r, 0.2, 1.6), b.size_y = uniform(r, 0.2, 1.0),
+    b.size_z = uniform(r, 0.3, 1.2);
     b.yaw = uniform(r, -kPi, kPi);
     b.color = randomColor(r, 20, 235);
     b.is_wall = false;
@@ -168,23 +171,26 @@ LabelledFrame DatasetGenerator::frame(int i) {
   Rng world_rng(streamSeed(cfg_.seed, "world", static_cast<std::uint64_t>(world_index)));
   WorldConfig base;
   if (uniform(world_rng, 0.0, 1.0) < cfg_.file_world_share) {
-    base = cfg_.file_worlds[uniformInt(world_rng, 0, static_cast<int>(cfg_.file_worlds.size()) - 1)];
+    base =
+        cfg_.file_worlds[uniformInt(world_rng, 0, static_cast<int>(cfg_.file_worlds.size()) - 1)];
     base.people.clear();  // the world's own people stand where the sampler cannot label them
   } else {
     base = randomRoom(streamSeed(cfg_.seed, "room", static_cast<std::uint64_t>(world_index)));
   }
   const Bounds bounds = roomBounds(base);
   const double half_fov = cfg_.camera.hfov_deg * kDeg / 2;
-  const int min_pixels = static_cast<int>(std::ceil(cfg_.min_visible_fraction * cfg_.camera.width *
-                                                    cfg_.camera.height));
+  const int min_pixels = static_cast<int>(
+      std::ceil(cfg_.min_visible_fraction * cfg_.camera.width * cfg_.camera.height));
 
   Rng rng(streamSeed(cfg_.seed, "frame", static_cast<std::uint64_t>(i)));
   const bool want_near = i % 2 == 0;
   Scene scene = Scene::kNear;
   if (!want_near) {
     const double u = uniform(rng, 0.0, 1.0);
-    scene = u < 0.4 ? Scene::kFar : u < 0.6 ? Scene::kEmpty : u < 0.8 ? Scene::kBeside
-                                                                      : Scene::kOccluded;
+    scene = u < 0.4   ? Scene::kFar
+            : u < 0.6 ? Scene::kEmpty
+            : u < 0.8 ? Scene::kBeside
+                      : Scene::kOccluded;
   }
 
   std::vector<int16_t> mask;
@@ -243,7 +249,8 @@ LabelledFrame DatasetGenerator::frame(int i) {
         b.color = randomColor(rng, 20, 235);
         b.is_wall = false;
         w.boxes.push_back(b);
-        if (std::hypot(b.center.x - pose.x, b.center.y - pose.y) < kRobotRadius + 0.1) placed = false;
+        if (std::hypot(b.center.x - pose.x, b.center.y - pose.y) < kRobotRadius + 0.1)
+          placed = false;
         if (placed) place(d, bearing);
         break;
       }

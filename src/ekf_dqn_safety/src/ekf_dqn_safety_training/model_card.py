@@ -73,7 +73,8 @@ def write(path, info, size_bytes):
         if info['pretrained'] else 'none (trained from scratch; not ImageNet-pretrained)',
         opset=info['opset'], size=size_bytes / 1e6, sha=info['onnx_sha256'],
         parity=info['parity_max_abs_diff'], clip=info['depth_clip'], mean=info['mean'],
-        std=info['std'], dmin=info['camera_depth_range'][0], dmax=info['camera_depth_range'][1], splits='\n'.join(splits),
+        std=info['std'], dmin=info['camera_depth_range'][0],
+        dmax=info['camera_depth_range'][1], splits='\n'.join(splits),
         kept=info['kept_epoch'], epochs=info['config']['epochs'], held_out='\n'.join(held))
     with open(path, 'w') as f:
         f.write(text)

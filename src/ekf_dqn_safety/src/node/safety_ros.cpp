@@ -43,8 +43,7 @@ BrakingConfig checked(const BrakingConfig& c) {
 }
 
 double wallNow() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 FrameView view(const sensor_msgs::Image& rgb, const sensor_msgs::Image& depth) {
@@ -55,8 +54,8 @@ FrameView view(const sensor_msgs::Image& rgb, const sensor_msgs::Image& depth) {
   f.depth_encoding = depth.encoding;
   const bool same_size = depth.width == rgb.width && depth.height == rgb.height;
   const bool rgb_ok = rgb.data.size() >= static_cast<size_t>(rgb.step) * rgb.height;
-  const bool depth_ok = depth.data.size() >= static_cast<size_t>(depth.step) * depth.height &&
-                        !depth.is_bigendian;
+  const bool depth_ok =
+      depth.data.size() >= static_cast<size_t>(depth.step) * depth.height && !depth.is_bigendian;
   if (same_size && rgb_ok && depth_ok) {
     f.rgb = rgb.data.data();
     f.rgb_step = rgb.step;
@@ -87,11 +86,11 @@ SafetyRos::SafetyRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     timer_ = nh.createWallTimer(ros::WallDuration(0.02), &SafetyRos::onTimer, this);
   }
   const ModelInfo& m = classifier_->info();
-  ROS_INFO("safety: %s (%s), %dx%d, threshold %.2f, release after %d clear frames, camera "
-           "timeout %.2f s%s",
-           m.onnx_path.c_str(), m.arch.c_str(), m.width, m.height, opt_.braking.threshold,
-           opt_.braking.clear_frames, opt_.braking.camera_timeout,
-           opt_.lockstep ? ", lockstep" : "");
+  ROS_INFO(
+      "safety: %s (%s), %dx%d, threshold %.2f, release after %d clear frames, camera "
+      "timeout %.2f s%s",
+      m.onnx_path.c_str(), m.arch.c_str(), m.width, m.height, opt_.braking.threshold,
+      opt_.braking.clear_frames, opt_.braking.camera_timeout, opt_.lockstep ? ", lockstep" : "");
 }
 
 void SafetyRos::onRgb(const ImagePtr& m) {
@@ -115,15 +114,17 @@ void SafetyRos::classify(const ImagePtr& rgb, const ImagePtr& depth) {
   } else {
     const auto t0 = std::chrono::steady_clock::now();
     last_p_ = classifier_->pNear(makeBlob(f, classifier_->info()));
-    last_ms_ = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0)
-                   .count();
+    last_ms_ =
+        std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ++frames_;
     d = policy_.onFrame(stamp, last_p_);
   }
-  publishStatus(rgb->header.stamp, d);
   if (opt_.lockstep) {
+    // One status per tick, the command's: the learner reads it as "my command was gated".
     gate_.onFrameDone(rgb->header.stamp.toNSec());
     releaseReady();
+  } else {
+    publishStatus(rgb->header.stamp, d);
   }
 }
 
@@ -137,8 +138,8 @@ void SafetyRos::onManifest(const ekf_dqn_msgs::MissionStatusConstPtr& m) {
 
 void SafetyRos::onCommand(const geometry_msgs::TwistStampedConstPtr& m) {
   if (!opt_.enabled) {
-    cmd_pub_.publish(*m);
     publishStatus(m->header.stamp, {false, "disabled"});
+    cmd_pub_.publish(*m);
     return;
   }
   if (!opt_.lockstep) {
@@ -173,15 +174,16 @@ void SafetyRos::releaseReady() {
 }
 
 void SafetyRos::publish(const geometry_msgs::TwistStamped& cmd, const Decision& d) {
+  // Status first: whoever waits on the next tick has this tick's status by then.
+  if (d.braking) ++gated_;
+  publishStatus(cmd.header.stamp, d);
   if (d.braking) {
     geometry_msgs::TwistStamped zero;
     zero.header = cmd.header;
-    ++gated_;
     cmd_pub_.publish(zero);
   } else {
     cmd_pub_.publish(cmd);
   }
-  publishStatus(cmd.header.stamp, d);
 }
 
 void SafetyRos::publishStatus(const ros::Time& stamp, const Decision& d) {

@@ -17,9 +17,7 @@ class StrictParams {
 
   void get(const std::string& name, bool& value) { read(name, value, "a bool", isBool); }
   void get(const std::string& name, int& value) { read(name, value, "an int", isInt); }
-  void get(const std::string& name, std::string& value) {
-    read(name, value, "a string", isString);
-  }
+  void get(const std::string& name, std::string& value) { read(name, value, "a string", isString); }
   void get(const std::string& name, double& value) {
     known_.insert(name);
     XmlRpc::XmlRpcValue v;

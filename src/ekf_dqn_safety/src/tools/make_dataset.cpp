@@ -41,16 +41,26 @@ int main(int argc, char** argv) {
     const std::string flag = argv[i];
     if (i + 1 >= argc) usage(flag + " needs a value");
     const char* v = argv[++i];
-    if (flag == "--out") out = v;
-    else if (flag == "--frames") cfg.frames = static_cast<int>(number(flag, v));
-    else if (flag == "--seed") cfg.seed = static_cast<std::uint64_t>(number(flag, v));
-    else if (flag == "--sensors") sensors = v;
-    else if (flag == "--world") worlds.push_back(v);
-    else if (flag == "--file-world-share") cfg.file_world_share = number(flag, v);
-    else if (flag == "--near-distance") cfg.near_distance = number(flag, v);
-    else if (flag == "--min-visible-fraction") cfg.min_visible_fraction = number(flag, v);
-    else if (flag == "--frames-per-world") cfg.frames_per_world = static_cast<int>(number(flag, v));
-    else usage("unknown option " + flag);
+    if (flag == "--out")
+      out = v;
+    else if (flag == "--frames")
+      cfg.frames = static_cast<int>(number(flag, v));
+    else if (flag == "--seed")
+      cfg.seed = static_cast<std::uint64_t>(number(flag, v));
+    else if (flag == "--sensors")
+      sensors = v;
+    else if (flag == "--world")
+      worlds.push_back(v);
+    else if (flag == "--file-world-share")
+      cfg.file_world_share = number(flag, v);
+    else if (flag == "--near-distance")
+      cfg.near_distance = number(flag, v);
+    else if (flag == "--min-visible-fraction")
+      cfg.min_visible_fraction = number(flag, v);
+    else if (flag == "--frames-per-world")
+      cfg.frames_per_world = static_cast<int>(number(flag, v));
+    else
+      usage("unknown option " + flag);
   }
   if (out.empty()) usage("--out is required");
   if (cfg.frames < 2) usage("--frames must be >= 2");

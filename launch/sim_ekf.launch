@@ -1,0 +1,27 @@
+<launch>
+  <!-- Simulator + EKF in lockstep (included by navigation.launch; tests drive it alone).
+       Both obey the same command topic: the one the base actually receives. -->
+  <arg name="task" default="default"/>
+  <arg name="world" default="$(dirname)/../config/worlds/track.yaml"/>
+  <arg name="config_dir" default="$(dirname)/../config"/>
+  <arg name="ekf" default="true"/>
+  <arg name="cmd_vel" default="cmd_vel"/>
+  <arg name="output" default="log"/>
+
+  <include file="$(dirname)/simulator.launch">
+    <arg name="task" value="$(arg task)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="config_dir" value="$(arg config_dir)"/>
+    <arg name="cmd_vel" value="$(arg cmd_vel)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+
+  <node if="$(arg ekf)" pkg="ekf_dqn_estimation" type="ekf_node" name="ekf" output="$(arg output)"
+        required="true">
+    <rosparam file="$(arg config_dir)/ekf.yaml" command="load"/>
+    <rosparam file="$(arg config_dir)/tasks/$(arg task)/ekf.yaml" command="load"/>
+    <rosparam file="$(arg config_dir)/datum.yaml" command="load"/>
+    <param name="mode" value="lockstep"/>
+    <remap from="cmd_vel" to="$(arg cmd_vel)"/>
+  </node>
+</launch>

@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""The paper's people scenario (Section 6.4): one EKF-DQN(1) policy, trained on the track,
+drives `track_people.yaml` for the same greedy episodes with the safety node on and off.
+
+    scripts/safety_scenario.py [--seed 0] [--episodes 150] [--eval-episodes 50] [--jobs 2]
+
+1. trains runs/safety_scenario/policy (skipped when it has a final checkpoint);
+2. evaluates its final checkpoint on track_people.yaml, safety node on and off, in parallel
+   (same seed, so the same starts and the same walkers);
+3. writes docs/results/safety_scenario.{md,json}.
+Each ROS graph has its own master port; its output is in <run folder>/launch.log.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+sys.path.insert(0, os.path.join(ROOT, 'scripts'))
+
+from experiments import claim_port  # noqa: E402
+
+from ekf_dqn_learning import safety_report  # noqa: E402
+
+WORLD = os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')
+
+
+def launch(run_dir, args, first_port):
+    """Starts one navigation.launch graph on a free port; returns (process, port lock)."""
+    os.makedirs(run_dir, exist_ok=True)
+    port, lock = claim_port(first_port)
+    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
+               PATH='/usr/bin:' + os.environ.get('PATH', ''),
+               ROS_LOG_DIR=os.path.join(run_dir, 'ros_log'))
+    cmd = ['roslaunch', '-p', str(port), '--skip-log-check',
+           os.path.join(ROOT, 'launch', 'navigation.launch'), 'algo:=ekf_dqn_p1',
+           'run_name:=%s' % os.path.basename(run_dir),
+           'runs_root:=%s' % os.path.dirname(run_dir)] + args
+    log = open(os.path.join(run_dir, 'launch.log'), 'a')
+    return subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT,
+                            stdin=subprocess.DEVNULL), lock
+
+
+def wait_all(procs, names):
+    failed = []
+    for (proc, lock), name in zip(procs, names):
+        if proc.wait() != 0:
+            failed.append(name)
+        lock.close()
+    return failed
+
+
+def complete_eval(run_dir, episodes):
+    path = os.path.join(run_dir, 'eval_episodes.csv')
+    return os.path.isfile(os.path.join(run_dir, 'eval_summary.json')) and \
+        os.path.isfile(path) and len(safety_report.read_episodes(path)) == episodes
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--seed', type=int, default=0)
+    ap.add_argument('--episodes', type=int, default=150, help='training episodes')
+    ap.add_argument('--eval-episodes', type=int, default=50)
+    ap.add_argument('--runs-root', default=os.path.join(ROOT, 'runs', 'safety_scenario'))
+    ap.add_argument('--results', default=os.path.join(ROOT, 'docs', 'results'))
+    ap.add_argument('--first-port', type=int, default=11511)
+    args = ap.parse_args()
+    if args.episodes < 1 or args.eval_episodes < 1:
+        sys.exit('safety_scenario: --episodes and --eval-episodes must be >= 1')
+
+    policy = os.path.join(args.runs_root, 'policy')
+    final = os.path.join(policy, 'checkpoints', 'final.pt')
+    if not os.path.isfile(final):
+        print('training the policy (%d episodes, seed %d) in %s' % (args.episodes, args.seed,
+                                                                    policy), flush=True)
+        resume = os.path.isdir(os.path.join(policy, 'checkpoints')) and \
+            bool(os.listdir(os.path.join(policy, 'checkpoints')))
+        proc = launch(policy, ['seed:=%d' % args.seed, 'episodes:=%d' % args.episodes,
+                               'evaluate:=false', 'resume:=%s' % str(resume).lower()],
+                      args.first_port)
+        if wait_all([proc], ['policy']) or not os.path.isfile(final):
+            sys.exit('safety_scenario: training failed, see %s/launch.log' % policy)
+
+    runs = {c: os.path.join(args.runs_root, c) for c in safety_report.CONDITIONS}
+    todo = [c for c in safety_report.CONDITIONS if not complete_eval(runs[c], args.eval_episodes)]
+    procs = []
+    for c in todo:
+        print('evaluating on track_people, %s (%d episodes)' % (c, args.eval_episodes),
+              flush=True)
+        procs.append(launch(runs[c], [
+            'mode:=evaluate', 'checkpoint:=%s' % final, 'seed:=%d' % args.seed,
+            'eval_episodes:=%d' % args.eval_episodes, 'world:=%s' % WORLD,
+            'safety:=%s' % str(c == 'safety_on').lower()], args.first_port))
+    failed = wait_all(procs, todo)
+    if failed:
+        sys.exit('safety_scenario: %s failed, see their launch.log' % ', '.join(failed))
+
+    metrics = {c: safety_report.condition_metrics(
+        safety_report.read_episodes(os.path.join(runs[c], 'eval_episodes.csv')))
+        for c in safety_report.CONDITIONS}
+    comparison = safety_report.compare(metrics['safety_off'], metrics['safety_on'])
+    command = 'scripts/safety_scenario.py ' + ' '.join(sys.argv[1:])
+    os.makedirs(args.results, exist_ok=True)
+    with open(os.path.join(args.results, 'safety_scenario.json'), 'w') as f:
+        json.dump({'command': command.strip(), 'seed': args.seed, 'episodes': args.episodes,
+                   'eval_episodes': args.eval_episodes, 'metrics': metrics,
+                   'comparison': comparison}, f, indent=2, sort_keys=True)
+        f.write('\n')
+    text = ('# People scenario: the safety node on and off\n\n'
+            'Written by `%s`. One EKF-DQN(1) policy (default config, seed %d, %d training '
+            'episodes on `track.yaml`, no people) drives `track_people.yaml` greedily for the '
+            'same %d episodes (same starts, same walkers) with the safety node on and off.\n\n'
+            % (command.strip(), args.seed, args.episodes, args.eval_episodes)
+            + safety_report.markdown(metrics, comparison) + '\n')
+    with open(os.path.join(args.results, 'safety_scenario.md'), 'w') as f:
+        f.write(text)
+    print(text)
+
+
+if __name__ == '__main__':
+    main()

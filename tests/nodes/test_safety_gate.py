@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""The safety node between a stand-in learner and the lockstep simulator.
+
+Plays the learner: for every tick k it waits for mission/status (the manifest) and sends
+nav/cmd_vel stamped t_k, driving forward; the safety node answers on cmd_vel with the same
+stamp. ~expect says what the world holds:
+  brake        a person 0.8 m ahead: cmd_vel is zero from the first frame (tick 0) on;
+  pass         a person 4 m ahead: every command goes through unchanged;
+  camera_stop  as `pass`, but the frames reach the safety node through this client, which
+               stops relaying them after ~relay_ticks ticks: the next commands are zero.
+"""
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import TwistStamped
+from sensor_msgs.msg import Image
+
+from ekf_dqn_msgs.msg import MissionStatus, SafetyStatus
+from ekf_dqn_msgs.srv import ResetEpisode
+
+PKG = 'ekf_dqn_system_tests'
+TICKS = 6
+SPEED = 0.3
+
+
+class Stamped:
+    """Messages by stamp, with a wait for one stamp."""
+
+    def __init__(self):
+        self.by_stamp = {}
+        self.cond = threading.Condition()
+
+    def add(self, msg):
+        with self.cond:
+            self.by_stamp[msg.header.stamp.to_nsec()] = msg
+            self.cond.notify_all()
+
+    def wait(self, pred, timeout):
+        deadline = time.monotonic() + timeout
+        with self.cond:
+            while True:
+                hit = pred(self.by_stamp)
+                if hit is not None or time.monotonic() > deadline or rospy.is_shutdown():
+                    return hit
+                self.cond.wait(0.05)
+
+
+class SafetyGate(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('safety_gate_client')
+        cls.expect = rospy.get_param('~expect')
+        cls.relay_ticks = rospy.get_param('~relay_ticks', 3)
+        cls.status, cls.cmd, cls.safety = Stamped(), Stamped(), Stamped()
+        cls.boot = None     # stamp of the tick 0 the simulator sends before any reset
+        cls.relayed = set()
+        cls.subs = [rospy.Subscriber('mission/status', MissionStatus, cls.status.add),
+                    rospy.Subscriber('cmd_vel', TwistStamped, cls.cmd.add),
+                    rospy.Subscriber('safety/status', SafetyStatus, cls.safety.add)]
+        if cls.expect == 'camera_stop':
+            cls.relay_pubs = {t: rospy.Publisher('relay/' + t, Image, queue_size=10)
+                              for t in ('camera/rgb/image_raw', 'camera/depth/image_raw')}
+            cls.subs += [rospy.Subscriber(t, Image, cls.relay, callback_args=t)
+                         for t in cls.relay_pubs]
+        cls.nav = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10)
+        rospy.wait_for_service('sim/reset', timeout=30)
+        deadline = time.monotonic() + 30
+        while cls.nav.get_num_connections() < 1 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        cls.boot = cls.status.wait(lambda m: min(m, default=None), 30)
+        time.sleep(0.5)  # every subscriber's link is up before the episode starts
+        cls.stamps, cls.sent = cls.drive()
+
+    @classmethod
+    def relay(cls, msg, topic):
+        stamp = msg.header.stamp.to_nsec()
+        if cls.boot is None or stamp <= cls.boot:
+            return
+        if stamp in cls.relayed or len(cls.relayed) < cls.relay_ticks:
+            cls.relayed.add(stamp)
+            cls.relay_pubs[topic].publish(msg)
+
+    @classmethod
+    def drive(cls):
+        resp = rospy.ServiceProxy('sim/reset', ResetEpisode)(seed=1, randomize_start=False)
+        stamps, sent = [], []
+        after = resp.stamp.to_nsec() - 1
+        for _ in range(TICKS):
+            stamp = cls.status.wait(lambda m: min((s for s in m if s > after), default=None), 10)
+            if stamp is None:
+                break
+            cmd = TwistStamped()
+            cmd.header.stamp = rospy.Time(stamp // 10**9, stamp % 10**9)
+            cmd.twist.linear.x = SPEED
+            cls.nav.publish(cmd)
+            if cls.cmd.wait(lambda m: m.get(stamp), 10) is None or \
+                    cls.safety.wait(lambda m: m.get(stamp), 10) is None:
+                break
+            stamps.append(stamp)
+            sent.append(cmd)
+            after = stamp
+        return stamps, sent
+
+    def gated(self):
+        return [self.cmd.by_stamp[s].twist.linear.x for s in self.stamps]
+
+    def test_every_command_is_answered_with_its_stamp(self):
+        self.assertEqual(len(self.stamps), TICKS, 'the stack stalled after %d ticks'
+                         % len(self.stamps))
+        for s in self.stamps:
+            self.assertIn(s, self.safety.by_stamp)
+
+    def test_gating(self):
+        speeds = self.gated()
+        reasons = [self.safety.by_stamp[s].reason for s in self.stamps]
+        if self.expect == 'brake':
+            self.assertEqual(speeds, [0.0] * TICKS, reasons)
+            self.assertEqual(reasons[0], 'person near')
+            self.assertGreater(self.safety.by_stamp[self.stamps[0]].p_person_near, 0.5)
+        elif self.expect == 'pass':
+            self.assertEqual(speeds, [SPEED] * TICKS, reasons)
+            self.assertLess(self.safety.by_stamp[self.stamps[0]].p_person_near, 0.5)
+        else:
+            n = self.relay_ticks
+            self.assertEqual(speeds[:n], [SPEED] * n, reasons)
+            self.assertEqual(speeds[n:], [0.0] * (TICKS - n), reasons)
+            self.assertEqual(reasons[n], 'frame of this tick missing')
+
+
+if __name__ == '__main__':
+    rostest.rosrun(PKG, 'safety_gate', SafetyGate)
