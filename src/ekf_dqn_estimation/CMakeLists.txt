@@ -29,18 +29,24 @@ catkin_package(
 
 # ROS-free core: only Eigen and MRPT on its include path, so a ROS header cannot slip in.
 add_library(ekf_core
+  src/core/command_limits.cpp
   src/core/ekf_core.cpp
   src/core/geo_datum.cpp
   src/core/lockstep_assembler.cpp
   src/core/motion_model.cpp
+  src/core/sensor_mount.cpp
+  src/core/time_guard.cpp
 )
 target_include_directories(ekf_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(ekf_core PUBLIC mrpt::poses mrpt::topography)
 
 add_executable(ekf_node
+  src/node/datum_publisher.cpp
   src/node/ekf_node.cpp
   src/node/main.cpp
+  src/node/node_params.cpp
   src/node/ros_conversions.cpp
+  src/node/sensor_frames.cpp
 )
 target_include_directories(ekf_node PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ekf_node ekf_core mrpt::ros1bridge ${catkin_LIBRARIES})

@@ -38,11 +38,20 @@ struct ProcessNoise {
   double omega = 1e-2;
 };
 
+// When the held command drives the velocity states; otherwise the motion model is
+// constant velocity (v, omega from the state).
+enum class CommandUse {
+  kNever,
+  kAlways,      // a zero command until the first one arrives (lockstep: one every tick)
+  kWhileFresh,  // only while the last command is at most `timeout` old
+};
+
 // The held command drives the velocity states. v_sigma, omega_sigma: how far the
 // base's actual twist may be from the command (slip, controller error), injected
 // scaled by the blend factor before the pose is integrated.
 struct CommandModel {
-  bool enabled = true;
+  CommandUse use = CommandUse::kWhileFresh;
+  double timeout = 0.5;        // s of message time a command stays fresh (kWhileFresh)
   double time_constant = 0.0;  // s; 0 = the base reaches the command within the step
   double v_sigma = 0.05;       // m/s
   double omega_sigma = 0.05;   // rad/s
@@ -53,10 +62,11 @@ struct EkfConfig {
   CommandModel command;
   double min_variance = 1e-9;  // floor of every variance, in the state and in R
   // Squared Mahalanobis gates (chi-square quantiles of the measurement dimension).
-  double gps_gate = 13.82;       // 2 dof, 99.9 %
-  double imu_gate = 13.82;       // yaw + yaw rate, 2 dof
-  double imu_rate_gate = 10.83;  // yaw rate alone (no orientation), 1 dof
-  double odom_gate = 13.82;      // 2 dof
+  double gps_gate = 13.82;        // 2 dof, 99.9 %
+  double imu_gate = 13.82;        // yaw + yaw rate, 2 dof
+  double imu_rate_gate = 10.83;   // yaw rate alone (no orientation), 1 dof
+  double odom_gate = 13.82;       // v + omega, 2 dof
+  double odom_gate_1dof = 10.83;  // v or omega alone, 1 dof
   // After this many GPS fixes in a row fail the gate, the estimate is the one that is
   // wrong (a collision shoved the base, a bad initial pose): take the next fix as the
   // position, as after a reset. 0 = never.
@@ -71,10 +81,13 @@ struct GpsMeasurement {
   Stamp stamp = 0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // east, north in map (m)
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
+  // Antenna (gps_link) in base_link, planar part: the fix is where the antenna is.
+  Eigen::Vector2d antenna = Eigen::Vector2d::Zero();
 };
 
 struct ImuMeasurement {
   Stamp stamp = 0;
+  bool has_yaw_rate = true;
   double yaw_rate = 0.0;
   double yaw_rate_variance = 1.0;
   bool has_yaw = false;
@@ -86,6 +99,8 @@ struct OdomTwistMeasurement {
   Stamp stamp = 0;
   Eigen::Vector2d twist = Eigen::Vector2d::Zero();  // v, omega in base_link
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
+  bool use_v = true;
+  bool use_omega = true;
 };
 
 struct PredictedEstimate {
@@ -105,9 +120,12 @@ class EkfCore {
   Status reset(Stamp t, const mrpt::poses::CPosePDFGaussian& pose,
                const Eigen::Vector2d& twist = Eigen::Vector2d::Zero());
 
-  // The command applied from the filter's current time on.
-  void setCommand(const Command& command) { command_ = command; }
+  // The command applied from `stamp` on (default: the filter's current time).
+  void setCommand(const Command& command) { setCommand(command, stamp_); }
+  void setCommand(const Command& command, Stamp stamp);
   const Command& command() const { return command_; }
+  // Whether the held command drives the motion model at time t (CommandModel::use).
+  bool commandActive(Stamp t) const;
 
   Status predictTo(Stamp t);
   Status update(const GpsMeasurement& m);
@@ -126,10 +144,14 @@ class EkfCore {
   bool awaitingFirstFix() const { return awaiting_first_fix_; }
   const EkfConfig& config() const { return config_; }
 
-  // One prediction step of (x, P) over dt with the given command, as used by the filter.
-  void propagateCovariance(StateVector& x, StateMatrix& P, double dt) const;
+  // One prediction step of (x, P) over dt, with the held command or constant velocity.
+  void propagateCovariance(StateVector& x, StateMatrix& P, double dt, bool with_command) const;
+  void propagateCovariance(StateVector& x, StateMatrix& P, double dt) const {
+    propagateCovariance(x, P, dt, commandActive(stamp_));
+  }
 
  private:
+  Status predictSegment(Stamp t, bool with_command);
   template <int M>
   Status correct(const Eigen::Matrix<double, M, 1>& innovation,
                  const Eigen::Matrix<double, M, kStateDim>& H, const Eigen::Matrix<double, M, M>& R,
@@ -146,6 +168,8 @@ class EkfCore {
   Eigen::Matrix2d twist_cov_ = Eigen::Matrix2d::Identity();
   Eigen::Matrix<double, 3, 2> cross_cov_ = Eigen::Matrix<double, 3, 2>::Zero();
   Command command_;
+  Stamp command_stamp_ = 0;
+  bool has_command_ = false;
   Stamp stamp_ = 0;
   bool awaiting_first_fix_ = true;
   int gps_outliers_in_row_ = 0;

@@ -49,6 +49,12 @@ class ReorderBuffer {
 
   std::size_t size() const { return events_.size(); }
 
+  // Forgets every event and the newest stamp seen (the clock went back).
+  void clear() {
+    events_.clear();
+    newest_ = std::numeric_limits<Stamp>::min() / 2;
+  }
+
  private:
   Stamp window_;
   Stamp newest_ = std::numeric_limits<Stamp>::min() / 2;

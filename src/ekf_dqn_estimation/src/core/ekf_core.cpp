@@ -67,6 +67,7 @@ void EkfCore::reset(Stamp t) {
   P.diagonal().tail<2>() = config_.initial_twist_sigma.cwiseAbs2();
   store(x, P);
   command_ = Command();
+  has_command_ = false;
   stamp_ = t;
   awaiting_first_fix_ = true;
   gps_outliers_in_row_ = 0;
@@ -93,6 +94,7 @@ Status EkfCore::reset(Stamp t, const mrpt::poses::CPosePDFGaussian& pose,
   conditionCovariance(P);
   store(x, P);
   command_ = Command();
+  has_command_ = false;
   stamp_ = t;
   awaiting_first_fix_ = false;
   gps_outliers_in_row_ = 0;
@@ -129,11 +131,30 @@ void EkfCore::conditionCovariance(StateMatrix& P) const {
   P.diagonal() = P.diagonal().cwiseMax(config_.min_variance);
 }
 
-void EkfCore::propagateCovariance(StateVector& x, StateMatrix& P, double dt) const {
+void EkfCore::setCommand(const Command& command, Stamp stamp) {
+  command_ = command;
+  command_stamp_ = stamp;
+  has_command_ = true;
+}
+
+bool EkfCore::commandActive(Stamp t) const {
+  switch (config_.command.use) {
+    case CommandUse::kNever:
+      return false;
+    case CommandUse::kAlways:
+      return true;
+    case CommandUse::kWhileFresh:
+      break;
+  }
+  return has_command_ && t - command_stamp_ <= secondsToStamp(config_.command.timeout);
+}
+
+void EkfCore::propagateCovariance(StateVector& x, StateMatrix& P, double dt,
+                                  bool with_command) const {
   MotionInput u;
   u.dt = dt;
   u.command = command_;
-  u.blend = config_.command.enabled ? commandBlend(dt, config_.command.time_constant) : 0.0;
+  u.blend = with_command ? commandBlend(dt, config_.command.time_constant) : 0.0;
 
   const StateMatrix F = stateJacobian(x, u);
   const VelocityJacobian G = velocityNoiseJacobian(x, u);
@@ -160,9 +181,24 @@ Status EkfCore::predictTo(Stamp t) {
   if (t == stamp_) {
     return Status::kAccepted;
   }
+  const bool with_command = commandActive(stamp_);
+  if (with_command && config_.command.use == CommandUse::kWhileFresh) {
+    // A command that goes stale within the interval drives the motion only until then.
+    const Stamp expiry = command_stamp_ + secondsToStamp(config_.command.timeout);
+    if (expiry > stamp_ && expiry < t) {
+      if (Status s = predictSegment(expiry, true); s != Status::kAccepted) {
+        return s;
+      }
+      return predictSegment(t, false);
+    }
+  }
+  return predictSegment(t, with_command);
+}
+
+Status EkfCore::predictSegment(Stamp t, bool with_command) {
   StateVector x = state();
   StateMatrix P = covariance();
-  propagateCovariance(x, P, stampToSeconds(t - stamp_));
+  propagateCovariance(x, P, stampToSeconds(t - stamp_), with_command);
   if (!x.allFinite() || !P.allFinite()) {
     // Neither the state nor the time moves: a later predict covers the whole interval.
     return Status::kRejectedNumerical;
@@ -209,11 +245,23 @@ Status EkfCore::initializeFromFix(const GpsMeasurement& m, const Eigen::Matrix2d
   }
   StateVector x = state();
   StateMatrix P = covariance();
-  x.head<2>() = m.position;
-  // The fix replaces what the prior said about x, y, so their correlations go too.
-  P.topRows<2>().setZero();
-  P.leftCols<2>().setZero();
-  P.topLeftCorner<2, 2>() = R;
+  if (m.antenna.isZero()) {
+    x.head<2>() = m.position;
+    // The fix replaces what the prior said about x, y, so their correlations go too.
+    P.topRows<2>().setZero();
+    P.leftCols<2>().setZero();
+    P.topLeftCorner<2, 2>() = R;
+  } else {
+    // base = fix - R(yaw) antenna: the yaw's uncertainty moves the base around the fix.
+    const double c = std::cos(x(kYaw)), s = std::sin(x(kYaw));
+    const Eigen::Vector2d a = m.antenna;
+    const Eigen::Vector2d J(-s * a.x() - c * a.y(), c * a.x() - s * a.y());
+    x.head<2>() = m.position - Eigen::Vector2d(c * a.x() - s * a.y(), s * a.x() + c * a.y());
+    const Eigen::Matrix<double, 2, kStateDim> cross = -J * P.row(kYaw);
+    P.topRows<2>() = cross;
+    P.leftCols<2>() = cross.transpose();
+    P.topLeftCorner<2, 2>() = R + J * P(kYaw, kYaw) * J.transpose();
+  }
   conditionCovariance(P);
   store(x, P);
   awaiting_first_fix_ = false;
@@ -238,7 +286,16 @@ Status EkfCore::update(const GpsMeasurement& m) {
   Eigen::Matrix<double, 2, kStateDim> H = Eigen::Matrix<double, 2, kStateDim>::Zero();
   H(0, kX) = 1.0;
   H(1, kY) = 1.0;
-  const Vec<2> nu = m.position - Eigen::Vector2d(pose_.mean.x(), pose_.mean.y());
+  Eigen::Vector2d predicted(pose_.mean.x(), pose_.mean.y());
+  if (!m.antenna.isZero()) {
+    // h(x) = (x, y) + R(yaw) antenna.
+    const double c = std::cos(pose_.mean.phi()), s = std::sin(pose_.mean.phi());
+    const Eigen::Vector2d a = m.antenna;
+    predicted += Eigen::Vector2d(c * a.x() - s * a.y(), s * a.x() + c * a.y());
+    H(0, kYaw) = -s * a.x() - c * a.y();
+    H(1, kYaw) = c * a.x() - s * a.y();
+  }
+  const Vec<2> nu = m.position - predicted;
   const Status s = correct<2>(nu, H, R, config_.gps_gate);
   gps_outliers_in_row_ = s == Status::kRejectedOutlier ? gps_outliers_in_row_ + 1 : 0;
   if (config_.gps_reinit_after > 0 && gps_outliers_in_row_ >= config_.gps_reinit_after) {
@@ -249,14 +306,19 @@ Status EkfCore::update(const GpsMeasurement& m) {
 }
 
 Status EkfCore::update(const ImuMeasurement& m) {
-  Mat<2> R = Mat<2>::Zero();
-  Vec<1> z1(m.yaw_rate);
-  Mat<1> c1(m.yaw_rate_variance);
-  Mat<1> R1;
-  if (Status s = checkMeasurement<1>(z1, c1, config_.min_variance, R1); s != Status::kAccepted) {
-    return s;
+  if (!m.has_yaw && !m.has_yaw_rate) {
+    return Status::kRejectedBadCovariance;  // nothing selected: a configuration error
   }
-  R(1, 1) = R1(0, 0);
+  Mat<2> R = Mat<2>::Zero();
+  Mat<1> R1;
+  if (m.has_yaw_rate) {
+    if (Status s = checkMeasurement<1>(Vec<1>(m.yaw_rate), Mat<1>(m.yaw_rate_variance),
+                                       config_.min_variance, R1);
+        s != Status::kAccepted) {
+      return s;
+    }
+    R(1, 1) = R1(0, 0);
+  }
   if (m.has_yaw) {
     Mat<1> R0;
     if (Status s =
@@ -273,16 +335,17 @@ Status EkfCore::update(const ImuMeasurement& m) {
     return s;
   }
   const double nu_rate = m.yaw_rate - twist_(1);
-  if (!m.has_yaw) {
+  const double nu_yaw = m.has_yaw ? mrpt::math::wrapToPi(m.yaw - pose_.mean.phi()) : 0.0;
+  if (!m.has_yaw || !m.has_yaw_rate) {
     Eigen::Matrix<double, 1, kStateDim> H = Eigen::Matrix<double, 1, kStateDim>::Zero();
-    H(0, kOmega) = 1.0;
-    return correct<1>(Vec<1>(nu_rate), H, R1, config_.imu_rate_gate);
+    H(0, m.has_yaw ? kYaw : kOmega) = 1.0;
+    return correct<1>(Vec<1>(m.has_yaw ? nu_yaw : nu_rate), H,
+                      Mat<1>(m.has_yaw ? R(0, 0) : R(1, 1)), config_.imu_rate_gate);
   }
   Eigen::Matrix<double, 2, kStateDim> H = Eigen::Matrix<double, 2, kStateDim>::Zero();
   H(0, kYaw) = 1.0;
   H(1, kOmega) = 1.0;
-  const Vec<2> nu(mrpt::math::wrapToPi(m.yaw - pose_.mean.phi()), nu_rate);
-  return correct<2>(nu, H, R, config_.imu_gate);
+  return correct<2>(Vec<2>(nu_yaw, nu_rate), H, R, config_.imu_gate);
 }
 
 Status EkfCore::update(const OdomTwistMeasurement& m) {
@@ -297,6 +360,15 @@ Status EkfCore::update(const OdomTwistMeasurement& m) {
   if (Status s = predictTo(m.stamp); s != Status::kAccepted) {
     return s;
   }
+  if (!m.use_v && !m.use_omega) {
+    return Status::kRejectedBadCovariance;  // nothing selected: a configuration error
+  }
+  if (!m.use_v || !m.use_omega) {
+    const int i = m.use_v ? 0 : 1;
+    Eigen::Matrix<double, 1, kStateDim> H = Eigen::Matrix<double, 1, kStateDim>::Zero();
+    H(0, kV + i) = 1.0;
+    return correct<1>(Vec<1>(m.twist(i) - twist_(i)), H, Mat<1>(R(i, i)), config_.odom_gate_1dof);
+  }
   Eigen::Matrix<double, 2, kStateDim> H = Eigen::Matrix<double, 2, kStateDim>::Zero();
   H(0, kV) = 1.0;
   H(1, kOmega) = 1.0;
@@ -308,8 +380,10 @@ std::vector<PredictedEstimate> EkfCore::predictAhead(int steps, double period) c
   out.reserve(steps > 0 ? static_cast<size_t>(steps) : 0U);
   StateVector x = state();
   StateMatrix P = covariance();
+  // The command active now is held over the whole horizon (docs/architecture.md).
+  const bool with_command = commandActive(stamp_);
   for (int i = 1; i <= steps; ++i) {
-    propagateCovariance(x, P, period);
+    propagateCovariance(x, P, period, with_command);
     PredictedEstimate e;
     e.horizon = i;
     e.stamp = stamp_ + secondsToStamp(i * period);

@@ -8,7 +8,8 @@
 #include <vector>
 
 #include <diagnostic_msgs/KeyValue.h>
-#include <xmlrpcpp/XmlRpcValue.h>
+
+#include "node_params.h"
 
 namespace ekf_dqn_estimation {
 
@@ -16,96 +17,6 @@ namespace {
 
 const char* const kCounterNames[] = {"initialpose", "gps", "imu", "wheel_odom", "cmd_vel"};
 constexpr double kWarningPeriod = 5.0;  // wall s between warnings of one input
-
-// roscpp's getParam converts more than it should (a double to int by rounding), so the
-// XmlRpc type is checked here: int only from an int, double from a double or an int.
-template <class T>
-struct ParamType;
-template <>
-struct ParamType<bool> {
-  static constexpr const char* kName = "a bool";
-  static bool matches(XmlRpc::XmlRpcValue::Type t) { return t == XmlRpc::XmlRpcValue::TypeBoolean; }
-  static bool get(XmlRpc::XmlRpcValue& v) { return static_cast<bool>(v); }
-};
-template <>
-struct ParamType<int> {
-  static constexpr const char* kName = "an integer";
-  static bool matches(XmlRpc::XmlRpcValue::Type t) { return t == XmlRpc::XmlRpcValue::TypeInt; }
-  static int get(XmlRpc::XmlRpcValue& v) { return static_cast<int>(v); }
-};
-template <>
-struct ParamType<double> {
-  static constexpr const char* kName = "a number";
-  static bool matches(XmlRpc::XmlRpcValue::Type t) {
-    return t == XmlRpc::XmlRpcValue::TypeDouble || t == XmlRpc::XmlRpcValue::TypeInt;
-  }
-  static double get(XmlRpc::XmlRpcValue& v) {
-    return v.getType() == XmlRpc::XmlRpcValue::TypeInt ? static_cast<int>(v)
-                                                       : static_cast<double>(v);
-  }
-};
-template <>
-struct ParamType<std::string> {
-  static constexpr const char* kName = "a string";
-  static bool matches(XmlRpc::XmlRpcValue::Type t) { return t == XmlRpc::XmlRpcValue::TypeString; }
-  static std::string get(XmlRpc::XmlRpcValue& v) { return static_cast<std::string>(v); }
-};
-
-[[noreturn]] void badParameter(const ros::NodeHandle& nh, const std::string& name,
-                               const std::string& requirement) {
-  throw std::invalid_argument("ekf_node: parameter " + nh.resolveName(name) + " must be " +
-                              requirement);
-}
-
-// The parameter, or the fallback when it is not set; a parameter that is set with the
-// wrong type (e.g. 2.0 for an integer, a quoted number) is an error, never the default.
-template <class T>
-T param(const ros::NodeHandle& nh, const std::string& name, const T& fallback) {
-  XmlRpc::XmlRpcValue value;
-  if (!nh.getParam(name, value)) {
-    return fallback;
-  }
-  if (!ParamType<T>::matches(value.getType())) {
-    badParameter(nh, name, ParamType<T>::kName);
-  }
-  return ParamType<T>::get(value);
-}
-
-std::string param(const ros::NodeHandle& nh, const std::string& name, const char* fallback) {
-  return param<std::string>(nh, name, fallback);
-}
-
-double nonNegative(const ros::NodeHandle& nh, const std::string& name, double fallback) {
-  const double v = param(nh, name, fallback);
-  if (!(std::isfinite(v) && v >= 0.0)) {
-    badParameter(nh, name, ">= 0, got " + std::to_string(v));
-  }
-  return v;
-}
-
-double positive(const ros::NodeHandle& nh, const std::string& name, double fallback) {
-  const double v = param(nh, name, fallback);
-  if (!(std::isfinite(v) && v > 0.0)) {
-    badParameter(nh, name, "> 0, got " + std::to_string(v));
-  }
-  return v;
-}
-
-double finite(const ros::NodeHandle& nh, const std::string& name, double fallback) {
-  const double v = param(nh, name, fallback);
-  if (!std::isfinite(v)) {
-    badParameter(nh, name, "finite");
-  }
-  return v;
-}
-
-int atLeast(const ros::NodeHandle& nh, const std::string& name, int fallback, int min) {
-  const int v = param(nh, name, fallback);
-  if (v < min) {
-    badParameter(nh, name, ">= " + std::to_string(min) + ", got " + std::to_string(v));
-  }
-  return v;
-}
 
 constexpr const char* kBadQuaternion = "orientation is not a finite unit quaternion";
 
@@ -135,8 +46,12 @@ void SensorCounters::count(Status s) {
   }
 }
 
-EkfNode::EkfNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+EkfNode::EkfNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : name_(ros::this_node::getName()), nh_(nh), pnh_(pnh) {
   loadParameters();
+  // Lockstep waits for a missing sensor transform, so that a tick never depends on when
+  // /tf_static arrives; event mode drops the message instead.
+  frames_ = std::make_unique<SensorFrames>(name_, base_frame_, mode_ == Mode::kLockstep);
   // Latched: a consumer that connects after tick 0 was published (startup race with the
   // simulator) still gets it, instead of the lockstep loop waiting for it forever.
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("ekf/odom", 10, true);
@@ -181,9 +96,14 @@ void EkfNode::loadParameters() {
   stall_warning_ = positive(pnh_, "lockstep/stall_warning", 5.0);
   queue_size_ = atLeast(pnh_, "queue_size", 1000, 1);
 
-  datum_.latitude = finite(pnh_, "datum/latitude", 0.0);
-  datum_.longitude = finite(pnh_, "datum/longitude", 0.0);
-  datum_.altitude = finite(pnh_, "datum/altitude", 0.0);
+  datum_ = DatumPublisher(nh_, mapDatum(pnh_, "datum"), name_, map_frame_);
+  time_guard_ = TimeGuard(nonNegative(pnh_, "time/future_tolerance", 1.0),
+                          nonNegative(pnh_, "time/jump_back_tolerance", 0.5));
+  limits_.max_wheel_speed = nonNegative(pnh_, "robot/max_wheel_speed", 0.0);
+  if (limits_.known()) {
+    limits_.wheel_radius = positive(pnh_, "robot/wheel_radius", 0.0);
+    limits_.wheel_separation = positive(pnh_, "robot/wheel_separation", 0.0);
+  }
 
   EkfConfig c;
   ProcessNoise& q = c.process_noise;
@@ -192,7 +112,12 @@ void EkfNode::loadParameters() {
   q.yaw = nonNegative(pnh_, "process_noise/yaw", q.yaw);
   q.v = nonNegative(pnh_, "process_noise/v", q.v);
   q.omega = nonNegative(pnh_, "process_noise/omega", q.omega);
-  c.command.enabled = param(pnh_, "command/enabled", c.command.enabled);
+  c.command.use = commandUse(pnh_, "command/enabled");
+  if (mode_ == Mode::kLockstep && c.command.use == CommandUse::kWhileFresh) {
+    // The protocol delivers the command of every tick: always fresh.
+    c.command.use = CommandUse::kAlways;
+  }
+  c.command.timeout = positive(pnh_, "command/timeout", c.command.timeout);
   c.command.time_constant = nonNegative(pnh_, "command/time_constant", c.command.time_constant);
   c.command.v_sigma = nonNegative(pnh_, "command/v_sigma", c.command.v_sigma);
   c.command.omega_sigma = nonNegative(pnh_, "command/omega_sigma", c.command.omega_sigma);
@@ -203,31 +128,52 @@ void EkfNode::loadParameters() {
   c.initial_sigma << sigma_xy, sigma_xy, nonNegative(pnh_, "initial/sigma_yaw", 3.14159);
   c.initial_twist_sigma << nonNegative(pnh_, "initial/sigma_v", 0.5),
       nonNegative(pnh_, "initial/sigma_omega", 0.5);
-  c.gps_gate = positive(pnh_, "gps/gate", c.gps_gate);
-  c.gps_reinit_after = atLeast(pnh_, "gps/reinit_after", c.gps_reinit_after, 0);
-  c.imu_gate = positive(pnh_, "imu/gate", c.imu_gate);
-  c.imu_rate_gate = positive(pnh_, "imu/rate_gate", c.imu_rate_gate);
-  c.odom_gate = positive(pnh_, "wheel_odom/gate", c.odom_gate);
+  loadSensorParameters(c);
   core_ = EkfCore(c);
 
-  overrides_.gps_sigma = nonNegative(pnh_, "gps/sigma", 0.0);
-  overrides_.gps_sigma_if_unknown = nonNegative(pnh_, "gps/sigma_if_unknown", 1.0);
-  overrides_.gyro_sigma = nonNegative(pnh_, "imu/yaw_rate_sigma", 0.0);
-  overrides_.yaw_sigma = nonNegative(pnh_, "imu/yaw_sigma", 0.0);
-  overrides_.use_imu_yaw = param(pnh_, "imu/use_yaw", true);
-  overrides_.odom_v_sigma = nonNegative(pnh_, "wheel_odom/v_sigma", 0.0);
-  overrides_.odom_omega_sigma = nonNegative(pnh_, "wheel_odom/omega_sigma", 0.0);
-
   enabled_[kInitialPose] = param(pnh_, "initialpose/enabled", true);
-  enabled_[kGps] = param(pnh_, "gps/enabled", true);
-  enabled_[kImu] = param(pnh_, "imu/enabled", true);
-  enabled_[kOdom] = param(pnh_, "wheel_odom/enabled", true);
   // Names as the simulator writes them in MissionStatus.sensors (its own topic names,
   // before any remapping on this node).
   manifest_names_[param(pnh_, "manifest/initialpose", "initialpose")] = kInitialPose;
   manifest_names_[param(pnh_, "manifest/gps", "gps/fix")] = kGps;
   manifest_names_[param(pnh_, "manifest/imu", "imu/data")] = kImu;
   manifest_names_[param(pnh_, "manifest/wheel_odom", "wheel_odom")] = kOdom;
+}
+
+void EkfNode::loadSensorParameters(EkfConfig& c) {
+  c.gps_gate = positive(pnh_, "gps/gate", c.gps_gate);
+  c.gps_reinit_after = atLeast(pnh_, "gps/reinit_after", c.gps_reinit_after, 0);
+  c.imu_gate = positive(pnh_, "imu/gate", c.imu_gate);
+  c.imu_rate_gate = positive(pnh_, "imu/rate_gate", c.imu_rate_gate);
+  c.odom_gate = positive(pnh_, "wheel_odom/gate", c.odom_gate);
+  c.odom_gate_1dof = positive(pnh_, "wheel_odom/gate_1dof", c.odom_gate_1dof);
+
+  overrides_.gps_sigma = nonNegative(pnh_, "gps/sigma", 0.0);
+  overrides_.gps_sigma_if_unknown = nonNegative(pnh_, "gps/sigma_if_unknown", 1.0);
+  overrides_.gyro_sigma = nonNegative(pnh_, "imu/yaw_rate_sigma", 0.0);
+  overrides_.yaw_sigma = nonNegative(pnh_, "imu/yaw_sigma", 0.0);
+  overrides_.odom_v_sigma = nonNegative(pnh_, "wheel_odom/v_sigma", 0.0);
+  overrides_.odom_omega_sigma = nonNegative(pnh_, "wheel_odom/omega_sigma", 0.0);
+  if (pnh_.hasParam("imu/use_yaw")) {
+    badParameter(pnh_, "imu/use_yaw", "replaced by imu/fuse [x, y, yaw, v, omega]");
+  }
+  // [x, y, yaw, v, omega]: what each sensor contributes; all false = not fused.
+  const FuseMask gps = fuseMask(pnh_, "gps/fuse", {true, true, false, false, false},
+                                {true, true, false, false, false});
+  if (gps[kX] != gps[kY]) {
+    badParameter(pnh_, "gps/fuse", "x and y together");
+  }
+  const FuseMask imu = fuseMask(pnh_, "imu/fuse", {false, false, true, false, true},
+                                {false, false, true, false, true});
+  const FuseMask odom = fuseMask(pnh_, "wheel_odom/fuse", {false, false, false, true, true},
+                                 {false, false, false, true, true});
+  overrides_.use_imu_yaw = imu[kYaw];
+  overrides_.use_imu_yaw_rate = imu[kOmega];
+  overrides_.use_odom_v = odom[kV];
+  overrides_.use_odom_omega = odom[kOmega];
+  enabled_[kGps] = param(pnh_, "gps/enabled", true) && gps[kX];
+  enabled_[kImu] = param(pnh_, "imu/enabled", true) && (imu[kYaw] || imu[kOmega]);
+  enabled_[kOdom] = param(pnh_, "wheel_odom/enabled", true) && (odom[kV] || odom[kOmega]);
 }
 
 template <class M>
@@ -274,9 +220,8 @@ void EkfNode::callbackFailed(int counter, const std::string& topic, const std::e
   const ros::WallTime now = ros::WallTime::now();
   if ((now - last_callback_error_).toSec() >= kWarningPeriod) {
     last_callback_error_ = now;
-    ROS_ERROR_STREAM("ekf_node: message on " << topic
-                                             << " dropped, its callback threw: " << e.what() << " ("
-                                             << callback_errors_ << " callback errors so far)");
+    ROS_ERROR_STREAM(name_ << ": message on " << topic << " dropped, its callback threw: "
+                           << e.what() << " (" << callback_errors_ << " callback errors so far)");
   }
 }
 
@@ -298,8 +243,8 @@ void EkfNode::warnThrottled(int counter, const std::string& text) {
   const ros::WallTime now = ros::WallTime::now();
   if ((now - last_warning_[counter]).toSec() >= kWarningPeriod) {
     last_warning_[counter] = now;
-    ROS_WARN_STREAM("ekf_node: " << kCounterNames[counter] << " " << text << " ("
-                                 << counters_[counter].received << " received so far)");
+    ROS_WARN_STREAM(name_ << ": " << kCounterNames[counter] << " " << text << " ("
+                          << counters_[counter].received << " received so far)");
   }
 }
 
@@ -324,10 +269,44 @@ TickInputs* EkfNode::lockstepSlot(Input input, const ros::Time& stamp) {
 }
 
 void EkfNode::enqueue(TimedEvent e) {
-  ++counters_[e.source].received;
   last_event_wall_ = ros::WallTime::now();
   reorder_.push(std::move(e));
   drainEvents(false);
+}
+
+bool EkfNode::admitEvent(int counter, const ros::Time& stamp) {
+  ++counters_[counter].received;
+  checkClock();
+  if (time_guard_.future(toStamp(stamp))) {
+    // Applied, it would put the filter time past every later message.
+    ++counters_[counter].future;
+    warnThrottled(counter, "rejected: stamped more than time/future_tolerance ahead of the clock");
+    return false;
+  }
+  return true;
+}
+
+void EkfNode::checkClock() {
+  if (!time_guard_.clockJumpedBack(toStamp(ros::Time::now()))) {
+    return;
+  }
+  // A bag played in a loop: everything held belongs to the old timeline.
+  ++clock_jumps_;
+  ROS_WARN("%s: clock jumped back by %.3f s (bag loop?): filter reset", name_.c_str(),
+           time_guard_.lastJumpSeconds());
+  reorder_.clear();
+  odom_pose_.reset();
+  started_ = false;
+  last_published_ = -1;
+  ++resets_;
+}
+
+std::optional<SensorMount> EkfNode::mountOf(int counter, const std::string& frame) {
+  std::optional<SensorMount> m = frames_->mount(frame, kCounterNames[counter]);
+  if (!m) {
+    ++counters_[counter].no_tf;
+  }
+  return m;
 }
 
 void EkfNode::drainEvents(bool flush) {
@@ -374,8 +353,25 @@ void EkfNode::applyEvent(const TimedEvent& e) {
 }
 
 void EkfNode::onGps(const sensor_msgs::NavSatFixConstPtr& msg) {
-  std::string reason;
-  const std::optional<GpsMeasurement> m = toMeasurement(*msg, datum_, overrides_, &reason);
+  if (mode_ == Mode::kEvent && !admitEvent(kGps, msg->header.stamp)) {
+    return;
+  }
+  std::string reason = "no datum yet";
+  std::optional<GpsMeasurement> m;
+  if (const MapDatum& datum = datum_.forFix(*msg); datum.known()) {
+    m = toMeasurement(*msg, datum.get(), overrides_, &reason);
+  }
+  bool no_tf = false;
+  if (m) {
+    // The fix is the antenna's position (gps_link), not base_link's.
+    const std::optional<SensorMount> mount = mountOf(kGps, msg->header.frame_id);
+    no_tf = !mount;
+    if (no_tf) {
+      m.reset();
+    } else {
+      m->antenna = mount->translation.head<2>();
+    }
+  }
   if (mode_ == Mode::kLockstep) {
     if (TickInputs* slot = lockstepSlot(kGps, msg->header.stamp)) {
       slot->gps = m;
@@ -385,14 +381,20 @@ void EkfNode::onGps(const sensor_msgs::NavSatFixConstPtr& msg) {
   }
   if (m) {
     enqueue(TimedEvent{m->stamp, kGps, *m, std::nullopt});
-  } else {
-    ++counters_[kGps].received;
-    ++counters_[kGps].invalid;
+  } else if (!no_tf) {
+    reject(kGps, reason);
   }
 }
 
 void EkfNode::onImu(const sensor_msgs::ImuConstPtr& msg) {
-  const ImuMeasurement m = toMeasurement(*msg, overrides_);
+  if (mode_ == Mode::kEvent && !admitEvent(kImu, msg->header.stamp)) {
+    return;
+  }
+  const std::optional<SensorMount> mount = mountOf(kImu, msg->header.frame_id);
+  if (!mount) {
+    return;  // never used unrotated
+  }
+  const ImuMeasurement m = toMeasurement(*msg, overrides_, *mount);
   if (mode_ == Mode::kLockstep) {
     if (TickInputs* slot = lockstepSlot(kImu, msg->header.stamp)) {
       slot->imu = m;
@@ -403,18 +405,32 @@ void EkfNode::onImu(const sensor_msgs::ImuConstPtr& msg) {
   enqueue(TimedEvent{m.stamp, kImu, m, std::nullopt});
 }
 
-void EkfNode::onOdom(const nav_msgs::OdometryConstPtr& msg) {
-  const OdomTwistMeasurement m = toMeasurement(*msg, overrides_);
+void EkfNode::onOdom(const nav_msgs::OdometryConstPtr& in) {
+  if (mode_ == Mode::kEvent && !admitEvent(kOdom, in->header.stamp)) {
+    return;
+  }
+  // The twist is in child_frame_id: moved to base_link when that is another frame.
+  const std::optional<SensorMount> child = mountOf(kOdom, in->child_frame_id);
+  if (!child) {
+    return;
+  }
+  nav_msgs::Odometry moved;
+  const bool in_base = child->identityRotation() && child->translation.isZero();
+  if (!in_base) {
+    moved = odomInBase(*in, *child);
+  }
+  const nav_msgs::Odometry& msg = in_base ? *in : moved;
+  const OdomTwistMeasurement m = toMeasurement(msg, overrides_);
   // An invalid pose is dropped, the twist still used: map -> odom is skipped for that
   // tick in lockstep, event mode keeps the last good pose.
-  const std::optional<mrpt::math::TPose3D> pose = toPose(msg->pose.pose);
+  const std::optional<mrpt::math::TPose3D> pose = toPose(msg.pose.pose);
   const auto rejectPose = [&] {
     if (!pose) {
       reject(kOdom, std::string("pose ") + kBadQuaternion + ", pose dropped, twist kept");
     }
   };
   if (mode_ == Mode::kLockstep) {
-    if (TickInputs* slot = lockstepSlot(kOdom, msg->header.stamp)) {
+    if (TickInputs* slot = lockstepSlot(kOdom, msg.header.stamp)) {
       rejectPose();
       if (enabled_[kOdom]) {
         slot->odom = m;
@@ -436,38 +452,49 @@ void EkfNode::onOdom(const nav_msgs::OdometryConstPtr& msg) {
 
 void EkfNode::onCommand(const geometry_msgs::TwistStampedConstPtr& msg) {
   const Stamp t = toStamp(msg->header.stamp);
-  const Command cmd = toCommand(*msg);
-  if (!std::isfinite(cmd.v) || !std::isfinite(cmd.omega)) {
-    ++counters_[kCommandCounter].received;
-    record(kCommandCounter, Status::kRejectedNonFinite);
-    return;
-  }
-  if (mode_ == Mode::kLockstep) {
-    ++counters_[kCommandCounter].received;
-    switch (assembler_.addCommand(t, cmd)) {
-      case CommandAdd::kAdded:
-        record(kCommandCounter, Status::kAccepted);
-        break;
-      case CommandAdd::kStale:
-        record(kCommandCounter, Status::kRejectedStale);
-        break;
-      case CommandAdd::kDuplicate:
-        // The simulator applies the first command of a tick; so does the filter.
-        ++counters_[kCommandCounter].duplicate;
-        warnThrottled(kCommandCounter, "duplicate for its stamp ignored, the first one is kept");
-        break;
+  Command cmd = toCommand(*msg);
+  const std::optional<std::string> violation = commandViolation(cmd, limits_);
+  if (mode_ == Mode::kEvent) {
+    if (!admitEvent(kCommandCounter, msg->header.stamp)) {
+      return;
     }
-    processReadyTicks();
+    if (violation) {
+      reject(kCommandCounter, *violation);
+      return;
+    }
+    enqueue(TimedEvent{t, kCommandCounter, cmd, std::nullopt});
     return;
   }
-  enqueue(TimedEvent{t, kCommandCounter, cmd, std::nullopt});
+  ++counters_[kCommandCounter].received;
+  if (violation) {
+    // As the simulator does: the tick still advances, with the base stopped.
+    reject(kCommandCounter, *violation + "; a zero command is applied instead");
+    cmd = Command();
+  }
+  switch (assembler_.addCommand(t, cmd)) {
+    case CommandAdd::kAdded:
+      if (!violation) {
+        record(kCommandCounter, Status::kAccepted);
+      }
+      break;
+    case CommandAdd::kStale:
+      record(kCommandCounter, Status::kRejectedStale);
+      break;
+    case CommandAdd::kDuplicate:
+      // The simulator applies the first command of a tick; so does the filter.
+      ++counters_[kCommandCounter].duplicate;
+      warnThrottled(kCommandCounter, "duplicate for its stamp ignored, the first one is kept");
+      break;
+  }
+  processReadyTicks();
 }
 
 void EkfNode::onStatus(const ekf_dqn_msgs::MissionStatusConstPtr& msg) {
   ++manifests_;
   TickInputs* slot = assembler_.slot(toStamp(msg->header.stamp));
   if (slot == nullptr) {
-    ROS_WARN_THROTTLE(5.0, "ekf_node: mission/status for an already published tick ignored");
+    ROS_WARN_THROTTLE(5.0, "%s: mission/status for an already published tick ignored",
+                      name_.c_str());
     return;
   }
   slot->has_manifest = true;
@@ -493,7 +520,9 @@ void EkfNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStampedConstP
     }
     return;
   }
-  ++counters_[kInitialPose].received;
+  if (!admitEvent(kInitialPose, msg->header.stamp)) {
+    return;
+  }
   if (!pose) {
     reject(kInitialPose, kBadQuaternion);
     return;
@@ -551,7 +580,7 @@ void EkfNode::onDiagnosticsTimer(const ros::WallTimerEvent&) {
   publishDiagnostics();
   if (mode_ == Mode::kLockstep && assembler_.pendingTicks() > 0 &&
       (ros::WallTime::now() - last_progress_wall_).toSec() > stall_warning_) {
-    ROS_WARN_THROTTLE(stall_warning_, "ekf_node: lockstep stalled, %s",
+    ROS_WARN_THROTTLE(stall_warning_, "%s: lockstep stalled, %s", name_.c_str(),
                       assembler_.describeWaiting().c_str());
   }
 }
@@ -568,17 +597,18 @@ void EkfNode::processReadyTicks() {
 void EkfNode::applyTick(const ReadyTick& tick) {
   const TickInputs& in = tick.inputs;
   if (tick.skipped_ticks > 0) {
-    ROS_WARN("ekf_node: started mid-tick, %d incomplete tick(s) skipped", tick.skipped_ticks);
+    ROS_WARN("%s: started mid-tick, %d incomplete tick(s) skipped", name_.c_str(),
+             tick.skipped_ticks);
   }
   if (tick.superseded > 0) {
     ROS_WARN(
-        "ekf_node: %d incomplete tick(s) dropped, superseded by tick 0 of episode %u (their "
+        "%s: %d incomplete tick(s) dropped, superseded by tick 0 of episode %u (their "
         "missing input will not come)",
-        tick.superseded, in.episode);
+        name_.c_str(), tick.superseded, in.episode);
   }
   if (tick.command_assumed) {
-    ROS_WARN("ekf_node: first tick seen is episode tick %u, assuming a zero command before it",
-             in.episode_tick);
+    ROS_WARN("%s: first tick seen is episode tick %u, assuming a zero command before it",
+             name_.c_str(), in.episode_tick);
   }
   if (in.initial_pose) {
     const Status s = core_.reset(in.stamp, *in.initial_pose);
@@ -640,20 +670,24 @@ void EkfNode::publishDiagnostics() {
   filter.values.push_back(keyValue("orphan_stamps", assembler_.orphansTotal()));
   filter.values.push_back(keyValue("superseded_ticks", assembler_.supersededTotal()));
   filter.values.push_back(keyValue("callback_errors", callback_errors_));
+  filter.values.push_back(keyValue("clock_jumps", clock_jumps_));
   array.status.push_back(filter);
   for (int i = 0; i <= kCommandCounter; ++i) {
     const SensorCounters& c = counters_[i];
     diagnostic_msgs::DiagnosticStatus s;
     s.name = std::string("ekf_node: ") + kCounterNames[i];
     s.hardware_id = "ekf";
-    s.level = (c.invalid + c.stale > 0) ? diagnostic_msgs::DiagnosticStatus::WARN
-                                        : diagnostic_msgs::DiagnosticStatus::OK;
-    s.message = c.invalid + c.stale + c.outlier > 0 ? "rejections" : "ok";
+    s.level = (c.invalid + c.stale + c.future + c.no_tf > 0)
+                  ? diagnostic_msgs::DiagnosticStatus::WARN
+                  : diagnostic_msgs::DiagnosticStatus::OK;
+    s.message = c.invalid + c.stale + c.outlier + c.future + c.no_tf > 0 ? "rejections" : "ok";
     s.values.push_back(keyValue("received", c.received));
     s.values.push_back(keyValue("accepted", c.accepted));
     s.values.push_back(keyValue("rejected_outlier", c.outlier));
     s.values.push_back(keyValue("rejected_invalid", c.invalid));
     s.values.push_back(keyValue("rejected_stale", c.stale));
+    s.values.push_back(keyValue("rejected_future", c.future));
+    s.values.push_back(keyValue("rejected_no_tf", c.no_tf));
     if (i == kCommandCounter) {
       s.values.push_back(keyValue("rejected_duplicate", c.duplicate));
     }

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -18,11 +19,14 @@
 #include <sensor_msgs/NavSatFix.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include "datum_publisher.h"
+#include "ekf_dqn_estimation/command_limits.h"
 #include "ekf_dqn_estimation/ekf_core.h"
-#include "ekf_dqn_estimation/geo_datum.h"
 #include "ekf_dqn_estimation/lockstep_assembler.h"
 #include "ekf_dqn_estimation/reorder_buffer.h"
+#include "ekf_dqn_estimation/time_guard.h"
 #include "ros_conversions.h"
+#include "sensor_frames.h"
 
 namespace ekf_dqn_estimation {
 
@@ -33,6 +37,8 @@ struct SensorCounters {
   std::uint64_t invalid = 0;  // non-finite, bad covariance, no fix, numerical
   std::uint64_t stale = 0;
   std::uint64_t duplicate = 0;  // cmd_vel only: a second command for one stamp
+  std::uint64_t future = 0;     // event mode: stamped ahead of the clock
+  std::uint64_t no_tf = 0;      // no transform from its frame to base_link
   void count(Status s);
 };
 
@@ -45,6 +51,7 @@ class EkfNode {
   static constexpr int kCommandCounter = kInputCount;  // counters_ index of cmd_vel
 
   void loadParameters();
+  void loadSensorParameters(EkfConfig& c);
   void subscribe();
   template <class M>
   void subscribeGuarded(const std::string& topic, int counter,
@@ -73,6 +80,11 @@ class EkfNode {
   void applyEvent(const TimedEvent& e);
   void onFlushTimer(const ros::WallTimerEvent& event);
   void ensureStarted(Stamp t);
+  // Event mode: counts the message received; false (counted) when it is future-stamped.
+  bool admitEvent(int counter, const ros::Time& stamp);
+  void checkClock();
+  // The sensor frame's mount in base_link; nullopt counted as no_tf.
+  std::optional<SensorMount> mountOf(int counter, const std::string& frame);
 
   void record(int counter, Status s);
   void reject(int counter, const std::string& reason);  // counted invalid, warned
@@ -87,7 +99,11 @@ class EkfNode {
   double reorder_window_ = 0.05;
   double flush_timeout_ = 0.05;  // wall s without input before the window is flushed
   ros::WallTime last_event_wall_;
-  GeoDatum datum_;
+  std::string name_;  // this node's resolved name, for log messages
+  DatumPublisher datum_;
+  std::unique_ptr<SensorFrames> frames_;
+  DriveLimits limits_;
+  TimeGuard time_guard_;
   SensorOverrides overrides_;
   std::array<bool, kInputCount> enabled_{};
   std::map<std::string, Input> manifest_names_;
@@ -105,6 +121,7 @@ class EkfNode {
   std::uint64_t manifests_ = 0;
   std::uint64_t resets_ = 0;
   std::uint64_t callback_errors_ = 0;
+  std::uint64_t clock_jumps_ = 0;
   ros::WallTime last_callback_error_;
   bool started_ = false;
   Stamp last_published_ = -1;

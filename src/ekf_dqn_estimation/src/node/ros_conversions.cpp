@@ -79,8 +79,62 @@ std::optional<GpsMeasurement> toMeasurement(const sensor_msgs::NavSatFix& msg,
   return m;
 }
 
-ImuMeasurement toMeasurement(const sensor_msgs::Imu& msg, const SensorOverrides& o) {
+namespace {
+
+Eigen::Matrix3d matrix3(const boost::array<double, 9>& c) {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(c.data());
+}
+
+void setMatrix3(const Eigen::Matrix3d& m, boost::array<double, 9>& c) {
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(c.data()) = m;
+}
+
+// The message as base_link would report it (REP-145: data in header.frame_id).
+sensor_msgs::Imu imuInBase(const sensor_msgs::Imu& msg, const SensorMount& mount) {
+  ImuReading r;
+  const auto& q = msg.orientation;
+  r.orientation = Eigen::Quaterniond(q.w, q.x, q.y, q.z);
+  r.angular_velocity << msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z;
+  r.linear_acceleration << msg.linear_acceleration.x, msg.linear_acceleration.y,
+      msg.linear_acceleration.z;
+  r.orientation_covariance = matrix3(msg.orientation_covariance);
+  r.angular_velocity_covariance = matrix3(msg.angular_velocity_covariance);
+  r.linear_acceleration_covariance = matrix3(msg.linear_acceleration_covariance);
+  const ImuReading b = ekf_dqn_estimation::imuInBase(r, mount);
+  sensor_msgs::Imu out = msg;
+  if (validQuaternion(msg.orientation)) {
+    out.orientation.x = b.orientation.x();
+    out.orientation.y = b.orientation.y();
+    out.orientation.z = b.orientation.z();
+    out.orientation.w = b.orientation.w();
+  }
+  out.angular_velocity.x = b.angular_velocity.x();
+  out.angular_velocity.y = b.angular_velocity.y();
+  out.angular_velocity.z = b.angular_velocity.z();
+  out.linear_acceleration.x = b.linear_acceleration.x();
+  out.linear_acceleration.y = b.linear_acceleration.y();
+  out.linear_acceleration.z = b.linear_acceleration.z();
+  // -1 in element 0 means "no estimate" (REP-145) and is kept as the flag it is.
+  if (msg.orientation_covariance[0] != -1.0) {
+    setMatrix3(b.orientation_covariance, out.orientation_covariance);
+  }
+  if (msg.angular_velocity_covariance[0] != -1.0) {
+    setMatrix3(b.angular_velocity_covariance, out.angular_velocity_covariance);
+  }
+  if (msg.linear_acceleration_covariance[0] != -1.0) {
+    setMatrix3(b.linear_acceleration_covariance, out.linear_acceleration_covariance);
+  }
+  return out;
+}
+
+}  // namespace
+
+ImuMeasurement toMeasurement(const sensor_msgs::Imu& sensor_msg, const SensorOverrides& o,
+                             const SensorMount& mount) {
+  const bool rotated = !mount.identityRotation();
+  const sensor_msgs::Imu& msg = rotated ? imuInBase(sensor_msg, mount) : sensor_msg;
   ImuMeasurement m;
+  m.has_yaw_rate = o.use_imu_yaw_rate;
   m.stamp = toStamp(msg.header.stamp);
   m.yaw_rate = msg.angular_velocity.z;
   m.yaw_rate_variance = variance(msg.angular_velocity_covariance[8], o.gyro_sigma);
@@ -107,7 +161,59 @@ OdomTwistMeasurement toMeasurement(const nav_msgs::Odometry& msg, const SensorOv
   if (o.odom_v_sigma > 0.0 || o.odom_omega_sigma > 0.0) {
     m.covariance(0, 1) = m.covariance(1, 0) = 0.0;
   }
+  m.use_v = o.use_odom_v;
+  m.use_omega = o.use_odom_omega;
   return m;
+}
+
+nav_msgs::Odometry odomInBase(const nav_msgs::Odometry& msg, const SensorMount& child) {
+  nav_msgs::Odometry out = msg;
+  const auto& tw = msg.twist.twist;
+  Vector6d twist;
+  twist << tw.linear.x, tw.linear.y, tw.linear.z, tw.angular.x, tw.angular.y, tw.angular.z;
+  const Matrix6d cov =
+      Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(msg.twist.covariance.data());
+  Vector6d b;
+  Matrix6d bcov;
+  twistInBase(twist, cov, child, &b, &bcov);
+  out.twist.twist.linear.x = b(0);
+  out.twist.twist.linear.y = b(1);
+  out.twist.twist.linear.z = b(2);
+  out.twist.twist.angular.x = b(3);
+  out.twist.twist.angular.y = b(4);
+  out.twist.twist.angular.z = b(5);
+  Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(out.twist.covariance.data()) = bcov;
+  // odom <- base = odom <- child * child <- base.
+  const auto& q = msg.pose.pose.orientation;
+  if (validQuaternion(q)) {
+    const Eigen::Quaterniond q_oc = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized();
+    const Eigen::Quaterniond q_cb = child.rotation.normalized().conjugate();
+    const Eigen::Vector3d p_oc(msg.pose.pose.position.x, msg.pose.pose.position.y,
+                               msg.pose.pose.position.z);
+    const Eigen::Vector3d p_ob = p_oc + q_oc * (q_cb * -child.translation);
+    const Eigen::Quaterniond q_ob = (q_oc * q_cb).normalized();
+    out.pose.pose.position.x = p_ob.x();
+    out.pose.pose.position.y = p_ob.y();
+    out.pose.pose.position.z = p_ob.z();
+    out.pose.pose.orientation.x = q_ob.x();
+    out.pose.pose.orientation.y = q_ob.y();
+    out.pose.pose.orientation.z = q_ob.z();
+    out.pose.pose.orientation.w = q_ob.w();
+  }
+  return out;
+}
+
+sensor_msgs::NavSatFix toFix(const GeoDatum& datum, const ros::Time& stamp,
+                             const std::string& frame) {
+  sensor_msgs::NavSatFix f;
+  f.header.stamp = stamp;
+  f.header.frame_id = frame;
+  f.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  f.latitude = datum.latitude;
+  f.longitude = datum.longitude;
+  f.altitude = datum.altitude;
+  f.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
+  return f;
 }
 
 Command toCommand(const geometry_msgs::TwistStamped& msg) {
@@ -177,8 +283,10 @@ ekf_dqn_msgs::StatePrediction toPrediction(const EkfCore& core, int steps, doubl
   p.header.frame_id = frame;
   p.child_frame_id = child_frame;
   p.period = period;
-  p.command.linear.x = core.command().v;
-  p.command.angular.z = core.command().omega;
+  // Zero when the motion model runs without a command (constant velocity).
+  const Command held = core.commandActive(core.stamp()) ? core.command() : Command();
+  p.command.linear.x = held.v;
+  p.command.angular.z = held.omega;
   for (const PredictedEstimate& e : core.predictAhead(steps, period)) {
     ekf_dqn_msgs::PredictedState s;
     s.horizon = static_cast<uint32_t>(e.horizon);

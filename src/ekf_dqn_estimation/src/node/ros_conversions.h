@@ -15,6 +15,7 @@
 
 #include "ekf_dqn_estimation/ekf_core.h"
 #include "ekf_dqn_estimation/geo_datum.h"
+#include "ekf_dqn_estimation/sensor_mount.h"
 
 namespace ekf_dqn_estimation {
 
@@ -25,8 +26,11 @@ struct SensorOverrides {
   double gyro_sigma = 0.0;
   double yaw_sigma = 0.0;
   bool use_imu_yaw = true;
+  bool use_imu_yaw_rate = true;
   double odom_v_sigma = 0.0;
   double odom_omega_sigma = 0.0;
+  bool use_odom_v = true;
+  bool use_odom_omega = true;
 };
 
 Stamp toStamp(const ros::Time& t);
@@ -36,8 +40,16 @@ ros::Time toRosTime(Stamp t);
 std::optional<GpsMeasurement> toMeasurement(const sensor_msgs::NavSatFix& msg,
                                             const GeoDatum& datum, const SensorOverrides& o,
                                             std::string* reason);
-ImuMeasurement toMeasurement(const sensor_msgs::Imu& msg, const SensorOverrides& o);
+// `mount`: imu frame (header.frame_id) in base_link.
+ImuMeasurement toMeasurement(const sensor_msgs::Imu& msg, const SensorOverrides& o,
+                             const SensorMount& mount = SensorMount());
 OdomTwistMeasurement toMeasurement(const nav_msgs::Odometry& msg, const SensorOverrides& o);
+// The odometry of base_link when the message's child_frame_id is another frame on the base
+// (`child`: that frame in base_link): twist, its covariance and the odom pose moved.
+nav_msgs::Odometry odomInBase(const nav_msgs::Odometry& msg, const SensorMount& child);
+// The datum as a fix (latched on ekf/datum).
+sensor_msgs::NavSatFix toFix(const GeoDatum& datum, const ros::Time& stamp,
+                             const std::string& frame);
 Command toCommand(const geometry_msgs::TwistStamped& msg);
 // A finite quaternion of unit length within kQuaternionTolerance (MRPT throws on others).
 constexpr double kQuaternionTolerance = 1e-3;
