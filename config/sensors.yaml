@@ -9,6 +9,8 @@ gps:
   bias_north: 0.0
   dropout: 0.0              # probability a due fix is skipped
   antenna_height: 0.5       # m, gps_link above base_link
+  antenna_x: 0.0            # m, gps_link in base_link (the fix is the antenna's position)
+  antenna_y: 0.0
 imu:
   enabled: true
   rate: 10.0
@@ -17,6 +19,12 @@ imu:
   gyro_bias_walk: 0.0005    # rad/s/sqrt(s)
   accel_sigma: 0.05         # m/s^2
   dropout: 0.0
+  mount_x: 0.0              # imu_link in base_link, m; data on imu_link's axes (REP-145)
+  mount_y: 0.0
+  mount_z: 0.15
+  mount_roll: 0.0           # rad, fixed axes X-Y-Z (a sideways IMU: roll 1.5708, yaw 1.5708)
+  mount_pitch: 0.0
+  mount_yaw: 0.0
 wheel_odom:
   enabled: true
   rate: 10.0

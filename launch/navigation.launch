@@ -40,6 +40,7 @@
     <rosparam file="$(arg config_dir)/ekf.yaml" command="load"/>
     <rosparam file="$(arg config_dir)/tasks/$(arg task)/ekf.yaml" command="load"/>
     <rosparam file="$(arg config_dir)/datum.yaml" command="load"/>
+    <rosparam file="$(arg config_dir)/robot.yaml" command="load"/>
     <param name="mode" value="lockstep"/>
     <remap from="cmd_vel" to="nav/cmd_vel"/>
   </node>

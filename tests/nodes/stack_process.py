@@ -13,7 +13,7 @@ import subprocess
 import rosparam
 
 SIM_FILES = ('sim.yaml', 'robot.yaml', 'sensors.yaml', 'datum.yaml')
-EKF_FILES = ('ekf.yaml', 'datum.yaml')
+EKF_FILES = ('ekf.yaml', 'datum.yaml', 'robot.yaml')
 
 
 def load_private_params(node_name, config_dir, files, extra=None):

@@ -28,6 +28,8 @@ struct GpsConfig {
   double datum_longitude = -3.7038;
   double datum_altitude = 650.0;  // m
   double antenna_height = 0.5;    // m above base_link (gps_link)
+  double antenna_x = 0.0;         // m, gps_link in base_link: the fix is the antenna's position
+  double antenna_y = 0.0;
 };
 
 struct GpsFix {
@@ -61,11 +63,18 @@ struct ImuConfig {
   double gyro_bias_walk = 0.0005;    // rad/s/sqrt(s), bias random walk
   double accel_sigma = 0.05;         // m/s^2
   double dropout = 0.0;
+  // imu_link in base_link; the data is reported on imu_link's axes (REP-145).
+  double mount_x = 0.0, mount_y = 0.0, mount_z = 0.15;          // m
+  double mount_roll = 0.0, mount_pitch = 0.0, mount_yaw = 0.0;  // rad, fixed-axis X-Y-Z
 };
 
+// Quaternion (x, y, z, w) of fixed-axis roll, pitch, yaw (REP-103).
+std::array<double, 4> rpyQuaternion(double roll, double pitch, double yaw);
+
 struct ImuSample {
-  double gyro_z = 0.0;
-  std::array<double, 3> accel{};  // body frame, includes +g on z like a real IMU
+  double gyro_z = 0.0;            // base_link z (the yaw rate with bias and noise)
+  std::array<double, 3> gyro{};   // on imu_link's axes: what is published
+  std::array<double, 3> accel{};  // imu_link axes, includes +g on base z like a real IMU
   double gyro_bias = 0.0;         // current true bias, for tests
   double gyro_variance = 0.0, accel_variance = 0.0;
 };

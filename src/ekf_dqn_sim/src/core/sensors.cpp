@@ -12,6 +12,30 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr double kGravity = 9.80665;
 }  // namespace
 
+namespace {
+// v on imu_link's axes from v on base_link's: R^T v, R the mount rotation.
+std::array<double, 3> baseToMount(const ImuConfig& c, const std::array<double, 3>& v) {
+  const double cr = std::cos(c.mount_roll), sr = std::sin(c.mount_roll);
+  const double cp = std::cos(c.mount_pitch), sp = std::sin(c.mount_pitch);
+  const double cy = std::cos(c.mount_yaw), sy = std::sin(c.mount_yaw);
+  // R = Rz(yaw) Ry(pitch) Rx(roll).
+  const double R[3][3] = {{cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr},
+                          {sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr},
+                          {-sp, cp * sr, cp * cr}};
+  std::array<double, 3> out{};
+  for (int i = 0; i < 3; ++i) out[i] = R[0][i] * v[0] + R[1][i] * v[1] + R[2][i] * v[2];
+  return out;
+}
+}  // namespace
+
+std::array<double, 4> rpyQuaternion(double roll, double pitch, double yaw) {
+  const double cr = std::cos(roll / 2), sr = std::sin(roll / 2);
+  const double cp = std::cos(pitch / 2), sp = std::sin(pitch / 2);
+  const double cy = std::cos(yaw / 2), sy = std::sin(yaw / 2);
+  return {sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+          cr * cp * cy + sr * sp * sy};
+}
+
 int periodTicks(double rate_hz, double control_period) {
   if (rate_hz <= 0.0) return 1;
   return std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * control_period))));
@@ -64,6 +88,11 @@ std::optional<GpsFix> GpsModel::measure(const Pose2D& truth) {
   GpsFix f;
   f.east = truth.x + c_.bias_east + ne;
   f.north = truth.y + c_.bias_north + nn;
+  if (c_.antenna_x != 0.0 || c_.antenna_y != 0.0) {
+    const double c = std::cos(truth.theta), s = std::sin(truth.theta);
+    f.east += c * c_.antenna_x - s * c_.antenna_y;
+    f.north += s * c_.antenna_x + c * c_.antenna_y;
+  }
   f.up = c_.antenna_height + nu;
   enuToWgs84(f.east, f.north, f.up, c_.datum_latitude, c_.datum_longitude, c_.datum_altitude,
              f.latitude, f.longitude, f.altitude);
@@ -89,6 +118,11 @@ std::optional<ImuSample> ImuModel::measure(const BodyTwist& truth, const BodyTwi
   // Tangential from the change of speed, centripetal from v * omega.
   s.accel = {(dt > 0 ? (truth.v - previous.v) / dt : 0.0) + ax, truth.v * truth.omega + ay,
              kGravity + az};
+  s.gyro = {0.0, 0.0, s.gyro_z};
+  if (c_.mount_roll != 0.0 || c_.mount_pitch != 0.0 || c_.mount_yaw != 0.0) {
+    s.gyro = baseToMount(c_, s.gyro);
+    s.accel = baseToMount(c_, s.accel);
+  }
   s.gyro_variance = c_.gyro_sigma * c_.gyro_sigma;
   s.accel_variance = c_.accel_sigma * c_.accel_sigma;
   bias_ += gauss(rng_, c_.gyro_bias_walk * std::sqrt(std::max(dt, 0.0)));

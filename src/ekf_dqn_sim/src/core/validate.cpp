@@ -1,6 +1,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "ekf_dqn_sim/simulator.h"
 
@@ -85,6 +86,8 @@ void validate(const SimConfig& c) {
   finite("gps/bias_north", g.bias_north);
   probability("gps/dropout", g.dropout);
   finite("gps/antenna_height", g.antenna_height);
+  finite("gps/antenna_x", g.antenna_x);
+  finite("gps/antenna_y", g.antenna_y);
   if (!(g.datum_latitude > -90.0 && g.datum_latitude < 90.0))
     fail("datum/latitude", "in (-90, 90) deg", g.datum_latitude);
   if (!(g.datum_longitude >= -180.0 && g.datum_longitude <= 180.0))
@@ -98,6 +101,13 @@ void validate(const SimConfig& c) {
   nonNegative("imu/gyro_bias_walk", i.gyro_bias_walk);
   nonNegative("imu/accel_sigma", i.accel_sigma);
   probability("imu/dropout", i.dropout);
+  for (const auto& [name, value] : {std::pair<const char*, double>{"imu/mount_x", i.mount_x},
+                                    {"imu/mount_y", i.mount_y},
+                                    {"imu/mount_z", i.mount_z},
+                                    {"imu/mount_roll", i.mount_roll},
+                                    {"imu/mount_pitch", i.mount_pitch},
+                                    {"imu/mount_yaw", i.mount_yaw}})
+    finite(name, value);
 
   rate("wheel_odom/rate", c.odom.rate_hz, c.control_period);
   nonNegative("wheel_odom/slip_sigma", c.odom.slip_sigma);

@@ -42,7 +42,9 @@ sensor_msgs::Imu toImu(const ImuSample& s, const ros::Time& t) {
   m.header.frame_id = "imu_link";
   m.orientation.w = 1.0;
   m.orientation_covariance[0] = -1.0;  // no orientation estimate
-  m.angular_velocity.z = s.gyro_z;
+  m.angular_velocity.x = s.gyro[0];
+  m.angular_velocity.y = s.gyro[1];
+  m.angular_velocity.z = s.gyro[2];
   m.angular_velocity_covariance[0] = s.gyro_variance;
   m.angular_velocity_covariance[4] = s.gyro_variance;
   m.angular_velocity_covariance[8] = s.gyro_variance;

@@ -173,6 +173,8 @@ SimConfig loadSimConfig(const ros::NodeHandle& pnh) {
   get(g, "bias_north", c.gps.bias_north);
   get(g, "dropout", c.gps.dropout);
   get(g, "antenna_height", c.gps.antenna_height);
+  get(g, "antenna_x", c.gps.antenna_x);
+  get(g, "antenna_y", c.gps.antenna_y);
 
   // The map origin is shared with the EKF and the learner (config/datum.yaml).
   const ros::NodeHandle d(pnh, "datum");
@@ -188,6 +190,12 @@ SimConfig loadSimConfig(const ros::NodeHandle& pnh) {
   get(i, "gyro_bias_walk", c.imu.gyro_bias_walk);
   get(i, "accel_sigma", c.imu.accel_sigma);
   get(i, "dropout", c.imu.dropout);
+  get(i, "mount_x", c.imu.mount_x);
+  get(i, "mount_y", c.imu.mount_y);
+  get(i, "mount_z", c.imu.mount_z);
+  get(i, "mount_roll", c.imu.mount_roll);
+  get(i, "mount_pitch", c.imu.mount_pitch);
+  get(i, "mount_yaw", c.imu.mount_yaw);
 
   const ros::NodeHandle o(pnh, "wheel_odom");
   get(o, "enabled", c.odom.enabled);

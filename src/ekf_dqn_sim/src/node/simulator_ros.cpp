@@ -190,8 +190,10 @@ void SimulatorRos::publishStatic() {
     tfs.push_back(t);
   };
   const std::string& b = opt_.base_frame;
-  add(b, "gps_link", 0, 0, c.gps.antenna_height, 0, 0, 0, 1);
-  add(b, "imu_link", 0, 0, 0.15, 0, 0, 0, 1);
+  add(b, "gps_link", c.gps.antenna_x, c.gps.antenna_y, c.gps.antenna_height, 0, 0, 0, 1);
+  const ImuConfig& i = c.imu;
+  const std::array<double, 4> q = rpyQuaternion(i.mount_roll, i.mount_pitch, i.mount_yaw);
+  add(b, "imu_link", i.mount_x, i.mount_y, i.mount_z, q[0], q[1], q[2], q[3]);
   add(b, "camera_link", c.camera.mount_x, c.camera.mount_y, c.camera.mount_z, 0, 0, 0, 1);
   // REP-103 optical convention: z forward, x right, y down.
   add("camera_link", kOpticalFrame, 0, 0, 0, -0.5, 0.5, -0.5, 0.5);
