@@ -17,9 +17,10 @@ import unittest
 
 import rospy
 import rostest
+import tf2_ros
 from diagnostic_msgs.msg import DiagnosticArray
 from ekf_dqn_msgs.msg import MissionStatus, StatePrediction
-from geometry_msgs.msg import PoseWithCovarianceStamped, TwistStamped
+from geometry_msgs.msg import PoseWithCovarianceStamped, TransformStamped, TwistStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
@@ -62,6 +63,14 @@ class Truth(object):
         self.yaw += w * dt
 
 
+def mount(frame, height):
+    t = TransformStamped()
+    t.header.frame_id, t.child_frame_id = 'base_link', frame
+    t.transform.translation.z = height
+    t.transform.rotation.w = 1.0
+    return t
+
+
 class LockstepClient(unittest.TestCase):
 
     def setUp(self):
@@ -88,6 +97,9 @@ class LockstepClient(unittest.TestCase):
         rospy.Subscriber('ekf/prediction', StatePrediction, self.on_pred, queue_size=1000)
         rospy.Subscriber('diagnostics', DiagnosticArray, self.on_diag, queue_size=10)
         rospy.Subscriber('/tf', TFMessage, self.on_tf, queue_size=1000)
+        # The simulator's sensor frames (in lockstep ekf_node waits for them).
+        self.static_tf = tf2_ros.StaticTransformBroadcaster()
+        self.static_tf.sendTransform([mount('gps_link', 0.5), mount('imu_link', 0.15)])
         self.wait_for(lambda: all(p.get_num_connections() > 0 for k, p in self.pubs.items()
                                   if k != 'clock'), 20.0, 'ekf_node subscriptions')
         time.sleep(0.5)  # let ekf_node's publishers connect to our subscribers
