@@ -13,7 +13,10 @@ constexpr double kPollPeriod = 0.01;    // wall s between tf checks while waitin
 }  // namespace
 
 SensorFrames::SensorFrames(std::string node_name, std::string base_frame, bool wait)
-    : node_name_(std::move(node_name)), base_frame_(std::move(base_frame)), wait_(wait) {}
+    : node_name_(std::move(node_name)),
+      base_frame_(std::move(base_frame)),
+      wait_(wait),
+      listener_(buffer_) {}
 
 std::optional<SensorMount> SensorFrames::mount(const std::string& frame, const char* input) {
   if (frame.empty() || frame == base_frame_) {
@@ -23,13 +26,9 @@ std::optional<SensorMount> SensorFrames::mount(const std::string& frame, const c
   if (it != cache_.end()) {
     return it->second;
   }
-  if (!buffer_) {
-    buffer_ = std::make_unique<tf2_ros::Buffer>();
-    listener_ = std::make_unique<tf2_ros::TransformListener>(*buffer_);
-  }
   std::string why;
   // Waiting polls on wall time: in lockstep sim time stands still until this node answers.
-  while (!buffer_->canTransform(base_frame_, frame, ros::Time(0), &why)) {
+  while (!buffer_.canTransform(base_frame_, frame, ros::Time(0), &why)) {
     warnMissing(frame, input, why);
     if (!wait_ || !ros::ok()) {
       ++missing_total_;
@@ -49,7 +48,7 @@ std::optional<SensorMount> SensorFrames::mount(const std::string& frame, const c
 std::optional<SensorMount> SensorFrames::lookup(const std::string& frame) {
   try {
     const geometry_msgs::TransformStamped t =
-        buffer_->lookupTransform(base_frame_, frame, ros::Time(0));
+        buffer_.lookupTransform(base_frame_, frame, ros::Time(0));
     SensorMount m;
     const auto& q = t.transform.rotation;
     m.rotation = Eigen::Quaterniond(q.w, q.x, q.y, q.z);

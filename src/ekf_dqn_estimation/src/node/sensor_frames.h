@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <map>
-#include <memory>
 #include <optional>
 #include <string>
 
@@ -34,9 +33,9 @@ class SensorFrames {
   std::string node_name_;
   std::string base_frame_;
   bool wait_;
-  // Created on the first frame that is not base_link: nodes fed in base_link need no tf.
-  std::unique_ptr<tf2_ros::Buffer> buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> listener_;
+  // Listening from the start: a bag's latched /tf_static is then in before its data.
+  tf2_ros::Buffer buffer_;
+  tf2_ros::TransformListener listener_;
   std::map<std::string, SensorMount> cache_;
   std::uint64_t missing_total_ = 0;
   ros::WallTime last_warning_;
