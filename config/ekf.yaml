@@ -54,6 +54,8 @@ process_noise:            # random-walk spectral densities, unit^2/s
   yaw: 1.0e-4
   v: 1.0e-2
   omega: 1.0e-2
+  v_without_command: 0.1   # v, omega of the constant-velocity model (no fresh command): they
+  omega_without_command: 0.3  # also absorb the accelerations a command would have explained
 min_variance: 1.0e-9      # floor of every variance (state and measurements)
 
 initial:                  # prior until initialpose / the first GPS fix

@@ -24,7 +24,7 @@ ROTATED = {'imu/mount_roll': math.pi / 2, 'imu/mount_yaw': math.pi / 2, 'imu/mou
            'gps/antenna_x': -0.15, 'gps/antenna_y': 0.1}
 RMSE_MARGIN = 0.05         # m, rotated vs default mounting
 FINAL_TOLERANCE = 0.3      # m
-MIN_INSIDE = 0.85          # share of ticks whose pose NEES is inside the 95 % chi2(3) band
+MIN_INSIDE = 0.90          # share of ticks whose pose NEES is inside the 95 % chi2(3) band
 
 
 class EkfBagMounting(unittest.TestCase):

@@ -36,6 +36,10 @@ struct ProcessNoise {
   double yaw = 1e-4;
   double v = 1e-2;
   double omega = 1e-2;
+  // Constant-velocity model (no command): the twist also absorbs the accelerations the
+  // command would have explained, so it wanders faster.
+  double v_without_command = 0.1;
+  double omega_without_command = 0.3;
 };
 
 // When the held command drives the velocity states; otherwise the motion model is

@@ -166,7 +166,8 @@ void EkfCore::propagateCovariance(StateVector& x, StateMatrix& P, double dt,
   const Eigen::Vector2d cmd_var(gain * config_.command.v_sigma * config_.command.v_sigma,
                                 gain * config_.command.omega_sigma * config_.command.omega_sigma);
   StateVector q_diag;
-  q_diag << q.x, q.y, q.yaw, q.v, q.omega;
+  q_diag << q.x, q.y, q.yaw, with_command ? q.v : q.v_without_command,
+      with_command ? q.omega : q.omega_without_command;
 
   x = propagate(x, u);
   P = F * P * F.transpose() + G * cmd_var.asDiagonal() * G.transpose();

@@ -112,6 +112,9 @@ void EkfNode::loadParameters() {
   q.yaw = nonNegative(pnh_, "process_noise/yaw", q.yaw);
   q.v = nonNegative(pnh_, "process_noise/v", q.v);
   q.omega = nonNegative(pnh_, "process_noise/omega", q.omega);
+  q.v_without_command = nonNegative(pnh_, "process_noise/v_without_command", q.v_without_command);
+  q.omega_without_command =
+      nonNegative(pnh_, "process_noise/omega_without_command", q.omega_without_command);
   c.command.use = commandUse(pnh_, "command/enabled");
   if (mode_ == Mode::kLockstep && c.command.use == CommandUse::kWhileFresh) {
     // The protocol delivers the command of every tick: always fresh.
