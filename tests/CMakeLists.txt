@@ -12,6 +12,7 @@ catkin_install_python(
   nodes/test_ekf_with_sim.py
   nodes/test_ekf_bag.py
   nodes/test_ekf_bag_mounting.py
+  nodes/test_ekf_bag_datum.py
   nodes/test_learner_failure.py
   nodes/test_learner_runs.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

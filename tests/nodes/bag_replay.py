@@ -19,6 +19,7 @@ import rospy
 from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Odometry
 from scipy.stats import chi2
+from sensor_msgs.msg import NavSatFix
 from tf2_msgs.msg import TFMessage
 
 from lockstep_driver import LockstepDriver, load_targets, scripted_route, stamp_ns, wrap, yaw_of
@@ -109,6 +110,7 @@ class Replay:
         self.name = name
         self.odoms = []
         self.diagnostics = None
+        self.datum = None
         self.lock = threading.Lock()
         remaps = ['%s:=%s' % (topic, BAG_PREFIX.lstrip('/') + topic) for topic in inputs]
         out = name + '/'
@@ -121,7 +123,8 @@ class Replay:
         command = BAG_PREFIX.lstrip('/') + 'nav/cmd_vel' if with_commands else out + 'no_cmd_vel'
         subs = [rospy.Subscriber(out + 'ekf/odom', Odometry, self._on_odom, queue_size=5000),
                 rospy.Subscriber(out + 'diagnostics', DiagnosticArray, self._on_diagnostics,
-                                 queue_size=10)]
+                                 queue_size=10),
+                rospy.Subscriber(out + 'ekf/datum', NavSatFix, self._on_datum, queue_size=10)]
         proc = stack_process.start_ekf(name, config_dir, os.path.join(tmp, name + '.log'),
                                        mode='event', extra=params, remaps=remaps,
                                        command_topic=command)
@@ -159,6 +162,9 @@ class Replay:
     def _on_odom(self, msg):
         with self.lock:
             self.odoms.append(msg)
+
+    def _on_datum(self, msg):
+        self.datum = msg
 
     def _on_diagnostics(self, msg):
         with self.lock:
