@@ -73,6 +73,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_geo_datum.cpp
     test/test_lockstep_assembler.cpp
     test/test_motion_model.cpp
+    test/test_real_robot_inputs.cpp
     test/test_trajectories.cpp
   )
   # catkin_add_gtest links gtest without a main; googletest's own main is enough.
