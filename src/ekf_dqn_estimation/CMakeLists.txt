@@ -63,7 +63,7 @@ install(TARGETS ekf_bench ekf_core ekf_node
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS bench/node_throughput.py test/ekf_node_event_client.py
-  test/ekf_node_lockstep_client.py test/ekf_node_params_client.py
+  test/ekf_node_lockstep_client.py test/ekf_node_params_client.py test/ekf_node_time_client.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -81,4 +81,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ekf_node_event.test DEPENDENCIES ekf_node)
   add_rostest(test/ekf_node_lockstep.test DEPENDENCIES ekf_node)
   add_rostest(test/ekf_node_params.test DEPENDENCIES ekf_node)
+  add_rostest(test/ekf_node_time.test DEPENDENCIES ekf_node)
 endif()
