@@ -43,6 +43,7 @@ target_link_libraries(ekf_core PUBLIC mrpt::poses mrpt::topography)
 add_executable(ekf_node
   src/node/datum_publisher.cpp
   src/node/ekf_node.cpp
+  src/node/ekf_node_diagnostics.cpp
   src/node/main.cpp
   src/node/node_params.cpp
   src/node/ros_conversions.cpp

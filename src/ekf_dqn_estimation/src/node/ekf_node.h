@@ -30,6 +30,9 @@
 
 namespace ekf_dqn_estimation {
 
+// Names of the counters_ entries (inputs, then cmd_vel), as in the diagnostics.
+extern const char* const kCounterNames[];
+
 struct SensorCounters {
   std::uint64_t received = 0;
   std::uint64_t accepted = 0;
