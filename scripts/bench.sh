@@ -26,7 +26,7 @@ section "simulator through ROS, lockstep with a C++ echo (target >= 1000 ticks/s
 section "EKF core (targets: predict + update <= 10 us, P = 2 prediction <= 5 us)"
 "$lib/ekf_dqn_estimation/ekf_bench" | tee "$out/ekf.txt" || status=1
 
-section "EKF node throughput, event mode (target >= 5000 msgs/s, none dropped)"
+section "EKF node, event mode, C++ sender: ceiling with none dropped (target >= 20000 msgs/s), CPU at a robot's rate, median latency stamp -> ekf/odom (target <= 1 ms)"
 /usr/bin/python3 src/ekf_dqn_estimation/bench/node_throughput.py || status=1
 
 section "learner step without ROS (act + observe, one batch-64 update)"

@@ -56,7 +56,12 @@ add_dependencies(ekf_node ${catkin_EXPORTED_TARGETS})
 add_executable(ekf_bench bench/ekf_bench.cpp)
 target_link_libraries(ekf_bench ekf_core)
 
-install(TARGETS ekf_bench ekf_core ekf_node
+add_executable(ekf_bench_sender bench/bench_sender.cpp)
+target_include_directories(ekf_bench_sender PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(ekf_bench_sender ${catkin_LIBRARIES})
+add_dependencies(ekf_bench_sender ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS ekf_bench ekf_bench_sender ekf_core ekf_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

@@ -1,10 +1,15 @@
 #!/usr/bin/python3
-"""Throughput benchmark of ekf_node in event mode: one command, own ROS master.
+"""Throughput, CPU and latency of ekf_node in event mode, fed by a C++ sender (bench_sender).
 
-Starts ekf.launch (mode:=event) on a private master port, publishes GPS, IMU and wheel
-odometry at a target rate, and reads ekf_node's diagnostics until every message is
-counted as received. Exits non-zero if any message was dropped or the sustained rate
-is below --min-rate.
+Own ROS master on --port. For each run ekf_node is started fresh with config/ekf.yaml,
+datum.yaml and robot.yaml (wall time), and bench_sender publishes IMU (in a sideways
+imu_link, so the tf path is exercised), wheel odometry and GPS at a paced rate:
+- ceiling: rising rates; the node's ceiling is the highest rate with none dropped
+  (received == sent by ekf_node's own counters);
+- real rate (--real-rate msgs/s, a robot's IMU + odometry + GPS): the node's CPU share;
+- latency: message stamp (wall time at sending) to the ekf/odom it produced, at a moderate
+  rate with event/reorder_window 0 (the window adds its own length by design).
+Prints one table; exits non-zero if the ceiling is below --min-rate.
 """
 import argparse
 import os
@@ -12,116 +17,83 @@ import subprocess
 import sys
 import time
 
-PORT = 11399
-os.environ['ROS_MASTER_URI'] = 'http://localhost:%d' % PORT
-
-import rospy  # noqa: E402  (the master URI must be set first)
-from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
-from nav_msgs.msg import Odometry  # noqa: E402
-from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus  # noqa: E402
-
-SENSORS = ('gps', 'imu', 'wheel_odom')
+HERE = os.path.dirname(os.path.realpath(__file__))
+CONFIG = os.path.normpath(os.path.join(HERE, '..', '..', '..', 'config'))
+DATUM = (40.4168, -3.7038, 650.0)
 
 
-def messages(datum, ticks):
-    """(sensor, message) per tick: imu and odometry every tick, gps every other one."""
-    gps = NavSatFix()
-    gps.status.status = NavSatStatus.STATUS_FIX
-    gps.latitude, gps.longitude, gps.altitude = datum
-    gps.position_covariance = [0.0625, 0, 0, 0, 0.0625, 0, 0, 0, 0.25]
-    gps.position_covariance_type = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
-    imu = Imu()
-    imu.orientation.w = 1.0
-    imu.orientation_covariance[0] = -1.0
-    imu.angular_velocity_covariance[8] = 1e-4
-    odom = Odometry()
-    odom.pose.pose.orientation.w = 1.0
-    odom.twist.covariance[0] = odom.twist.covariance[35] = 4e-4
-    for k in range(ticks):
-        stamp = rospy.Time(100, 0) + rospy.Duration(0, k * 1000000)
-        for name, msg in (('imu', imu), ('wheel_odom', odom)) + ((('gps', gps),) if k % 2 else ()):
-            msg.header.stamp = stamp
-            yield name, msg
+def cpu_seconds(pid):
+    with open('/proc/%d/stat' % pid) as stream:
+        fields = stream.read().rsplit(')', 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+
+
+def run(env, rate, count, extra=()):
+    """One fresh ekf_node, one sender run: (sender's figures, node CPU share)."""
+    for name in ('ekf.yaml', 'datum.yaml', 'robot.yaml'):
+        subprocess.run(['rosparam', 'load', os.path.join(CONFIG, name), '/ekf_node'], env=env,
+                       check=True)
+    params = [('mode', 'event'), ('diagnostics_period', '0.05')] + list(extra)
+    for key, value in params:
+        subprocess.run(['rosparam', 'set', '/ekf_node/' + key, value], env=env, check=True)
+    node = subprocess.Popen(['rosrun', 'ekf_dqn_estimation', 'ekf_node'], env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        time.sleep(1.0)
+        cpu0, wall0 = cpu_seconds(node.pid), time.monotonic()
+        out = subprocess.run(['rosrun', 'ekf_dqn_estimation', 'ekf_bench_sender', str(rate),
+                              str(count)] + [str(v) for v in DATUM], env=env,
+                             stdout=subprocess.PIPE, universal_newlines=True, timeout=120)
+        cpu = (cpu_seconds(node.pid) - cpu0) / (time.monotonic() - wall0)
+        words = out.stdout.split()
+        figures = {words[i]: float(words[i + 1]) for i in range(0, len(words) - 1, 2)}
+        return figures, cpu
+    finally:
+        node.terminate()
+        node.wait()
+        subprocess.run(['rosparam', 'delete', '/ekf_node'], env=env,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument('--rate', type=float, default=6000.0, help='target messages/s')
-    parser.add_argument('--count', type=int, default=30000, help='messages to publish')
-    parser.add_argument('--min-rate', type=float, default=5000.0, help='pass threshold')
+    parser.add_argument('--port', type=int, default=11399)
+    parser.add_argument('--rates', default='10000,20000,25000,30000', help='msgs/s, ceiling')
+    parser.add_argument('--seconds', type=float, default=2.0, help='per ceiling run')
+    parser.add_argument('--real-rate', type=float, default=50.0,
+                        help='msgs/s of a robot (IMU + odometry + GPS), for the CPU share')
+    parser.add_argument('--min-rate', type=float, default=20000.0, help='pass threshold')
     args = parser.parse_args()
-
-    core = subprocess.Popen(['roscore', '-p', str(PORT)], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
-    node = None
+    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % args.port)
+    core = subprocess.Popen(['roscore', '-p', str(args.port)], env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    rows = []
     try:
         time.sleep(2.0)
-        node = subprocess.Popen(['roslaunch', '-p', str(PORT), 'ekf_dqn_estimation',
-                                 'ekf.launch', 'mode:=event', 'output:=log'],
-                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        return run(args)
+        ceiling = 0.0
+        for rate in [float(r) for r in args.rates.split(',')]:
+            f, cpu = run(env, rate, int(rate * args.seconds))
+            dropped = int(f['sent'] - f['received'])
+            rows.append(('ceiling', rate, f, cpu, dropped))
+            if dropped == 0 and f['sent'] / f['send_s'] >= 0.98 * rate:
+                ceiling = max(ceiling, rate)
+        f, cpu = run(env, args.real_rate, int(args.real_rate * 10))
+        rows.append(('real rate', args.real_rate, f, cpu, int(f['sent'] - f['received'])))
+        f, cpu = run(env, 1000.0, 5000, [('event/reorder_window', '0.0')])
+        rows.append(('latency, window 0', 1000.0, f, cpu, int(f['sent'] - f['received'])))
     finally:
-        for proc in (node, core):
-            if proc is not None:
-                proc.terminate()
-                proc.wait()
-
-
-def run(args):
-    rospy.init_node('ekf_throughput_bench', disable_signals=True)
-    counters = {}
-
-    def on_diag(msg):
-        for s in msg.status:
-            for kv in s.values:
-                counters[(s.name.replace('ekf_node: ', ''), kv.key)] = int(kv.value)
-    rospy.Subscriber('diagnostics', DiagnosticArray, on_diag, queue_size=10)
-    pubs = {'gps': rospy.Publisher('gps/fix', NavSatFix, queue_size=100000),
-            'imu': rospy.Publisher('imu/data', Imu, queue_size=100000),
-            'wheel_odom': rospy.Publisher('wheel_odom', Odometry, queue_size=100000)}
-    deadline = time.time() + 30.0
-    while time.time() < deadline and not (
-            all(p.get_num_connections() > 0 for p in pubs.values()) and counters):
-        time.sleep(0.05)
-    if not counters:
-        print('ekf_node did not come up', file=sys.stderr)
-        return 1
-    datum = tuple(rospy.get_param('/ekf_node/datum/' + k)
-                  for k in ('latitude', 'longitude', 'altitude'))
-
-    ticks = int(args.count / 2.5) + 1
-    plan = list(messages(datum, ticks))[:args.count]
-    sent = dict.fromkeys(SENSORS, 0)
-    start = time.perf_counter()
-    for i, (name, msg) in enumerate(plan):
-        while time.perf_counter() < start + i / args.rate:
-            pass  # pace: sleep() is far too coarse at these rates
-        pubs[name].publish(msg)
-        sent[name] += 1
-    publish_s = time.perf_counter() - start
-
-    def received(name):
-        return counters.get((name, 'received'), 0)
-    deadline = time.time() + 30.0
-    while time.time() < deadline and any(received(n) < sent[n] for n in SENSORS):
-        time.sleep(0.05)
-    drained_s = time.perf_counter() - start
-    total_sent = sum(sent.values())
-    total_received = sum(received(n) for n in SENSORS)
-
-    header = ('topic', 'sent', 'received', 'accepted', 'stale', 'dropped')
-    print('%-12s %8s %9s %9s %8s %8s' % header)
-    for n in SENSORS:
-        print('%-12s %8d %9d %9d %8d %8d' % (n, sent[n], received(n),
-                                             counters.get((n, 'accepted'), 0),
-                                             counters.get((n, 'rejected_stale'), 0),
-                                             sent[n] - received(n)))
-    sustained = total_sent / publish_s
-    print('published %d msgs in %.2f s: %.0f msgs/s sustained; all processed after %.2f s '
-          '(%.0f msgs/s)' % (total_sent, publish_s, sustained, drained_s,
-                             total_received / drained_s))
-    ok = total_received == total_sent and sustained >= args.min_rate
-    print('PASS' if ok else 'FAIL')
+        core.terminate()
+        core.wait()
+    print('| run | target msgs/s | sent | received | dropped | processed msgs/s | node CPU | '
+          'latency median / p99 (ms) |')
+    print('|---|---|---|---|---|---|---|---|')
+    for name, rate, f, cpu, dropped in rows:
+        print('| %s | %.0f | %d | %d | %d | %.0f | %.1f %% | %.3f / %.3f |' % (
+            name, rate, f['sent'], f['received'], dropped, f['received'] / f['done_s'],
+            100 * cpu, f['latency_median_us'] / 1e3, f['latency_p99_us'] / 1e3))
+    ok = ceiling >= args.min_rate
+    print('node ceiling (none dropped): %.0f msgs/s (target >= %.0f): %s'
+          % (ceiling, args.min_rate, 'PASS' if ok else 'FAIL'))
     return 0 if ok else 1
 
 
