@@ -197,7 +197,7 @@ def score(errors):
     """Position RMSE, final position error, mean pose NEES (3 dof) and its 95 % band for
     that many ticks, share of ticks whose NEES is inside the single-tick 95 % band."""
     e = np.array([x for x, _ in errors])
-    nees = np.array([x @ np.linalg.solve(np.array(c), x) for x, c in zip(e, [c for _, c in errors])])
+    nees = np.array([x @ np.linalg.solve(np.array(c), x) for x, (_, c) in zip(e, errors)])
     n = len(nees)
     rmse = math.sqrt(float(np.mean(e[:, 0] ** 2 + e[:, 1] ** 2)))
     final = math.hypot(e[-1, 0], e[-1, 1])
