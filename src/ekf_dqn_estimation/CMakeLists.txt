@@ -29,18 +29,25 @@ catkin_package(
 
 # ROS-free core: only Eigen and MRPT on its include path, so a ROS header cannot slip in.
 add_library(ekf_core
+  src/core/command_limits.cpp
   src/core/ekf_core.cpp
   src/core/geo_datum.cpp
   src/core/lockstep_assembler.cpp
   src/core/motion_model.cpp
+  src/core/sensor_mount.cpp
+  src/core/time_guard.cpp
 )
 target_include_directories(ekf_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(ekf_core PUBLIC mrpt::poses mrpt::topography)
 
 add_executable(ekf_node
+  src/node/datum_publisher.cpp
   src/node/ekf_node.cpp
+  src/node/ekf_node_diagnostics.cpp
   src/node/main.cpp
+  src/node/node_params.cpp
   src/node/ros_conversions.cpp
+  src/node/sensor_frames.cpp
 )
 target_include_directories(ekf_node PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ekf_node ekf_core mrpt::ros1bridge ${catkin_LIBRARIES})
@@ -49,7 +56,12 @@ add_dependencies(ekf_node ${catkin_EXPORTED_TARGETS})
 add_executable(ekf_bench bench/ekf_bench.cpp)
 target_link_libraries(ekf_bench ekf_core)
 
-install(TARGETS ekf_bench ekf_core ekf_node
+add_executable(ekf_bench_sender bench/bench_sender.cpp)
+target_include_directories(ekf_bench_sender PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(ekf_bench_sender ${catkin_LIBRARIES})
+add_dependencies(ekf_bench_sender ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS ekf_bench ekf_bench_sender ekf_core ekf_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -57,7 +69,7 @@ install(TARGETS ekf_bench ekf_core ekf_node
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS bench/node_throughput.py test/ekf_node_event_client.py
-  test/ekf_node_lockstep_client.py test/ekf_node_params_client.py
+  test/ekf_node_lockstep_client.py test/ekf_node_params_client.py test/ekf_node_time_client.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -67,6 +79,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_geo_datum.cpp
     test/test_lockstep_assembler.cpp
     test/test_motion_model.cpp
+    test/test_real_robot_inputs.cpp
     test/test_trajectories.cpp
   )
   # catkin_add_gtest links gtest without a main; googletest's own main is enough.
@@ -74,4 +87,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ekf_node_event.test DEPENDENCIES ekf_node)
   add_rostest(test/ekf_node_lockstep.test DEPENDENCIES ekf_node)
   add_rostest(test/ekf_node_params.test DEPENDENCIES ekf_node)
+  add_rostest(test/ekf_node_time.test DEPENDENCIES ekf_node)
 endif()
