@@ -15,7 +15,7 @@ EPISODES ?=
 RUN ?=
 RECORD ?=
 
-.PHONY: deps build test run study reproduce reproduce-paper bench lint clean
+.PHONY: deps build test run study reproduce reproduce-paper safety-scenario bench lint clean
 
 deps:
 	scripts/install_deps.sh
@@ -41,6 +41,10 @@ reproduce: build
 # The same experiment with the paper's literal configurations (docs/results/paper_config/).
 reproduce-paper: build
 	scripts/sweep.sh config/experiments/reproduce_paper.yaml $(N) reproduce_report.py
+
+# The paper's people scenario (Section 6.4): docs/results/safety_scenario.md.
+safety-scenario: build
+	source $(WS)/devel/setup.bash && /usr/bin/python3 scripts/safety_scenario.py
 
 bench: build
 	scripts/bench.sh

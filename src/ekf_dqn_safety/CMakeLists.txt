@@ -38,7 +38,7 @@ add_library(safety_dataset
 )
 target_include_directories(safety_dataset PUBLIC include)
 target_include_directories(safety_dataset SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(safety_dataset PUBLIC ${catkin_LIBRARIES} yaml-cpp)
+target_link_libraries(safety_dataset PUBLIC safety_core ${catkin_LIBRARIES} yaml-cpp)
 
 add_executable(make_dataset src/tools/make_dataset.cpp)
 target_link_libraries(make_dataset safety_dataset)

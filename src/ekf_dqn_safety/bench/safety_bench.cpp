@@ -39,14 +39,7 @@ int main(int argc, char** argv) {
       for (int pass = 0; pass < 2; ++pass) {  // the first pass warms caches up
         ms.clear();
         for (const auto& f : data) {
-          const FrameView v{f.frame.width,
-                            f.frame.height,
-                            "rgb8",
-                            "32FC1",
-                            f.frame.rgb.data(),
-                            static_cast<size_t>(3 * f.frame.width),
-                            f.frame.depth.data(),
-                            sizeof(float) * f.frame.width};
+          const FrameView v = frameView(f.frame);
           const auto t0 = std::chrono::steady_clock::now();
           volatile float p = c.pNear(makeBlob(v, c.info()));
           (void)p;

@@ -27,40 +27,23 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 }
 }  // namespace
 
+void expectModelError(const ModelInfo& m, const std::string& onnx, const std::string& says) {
+  ModelInfo broken = m;
+  broken.onnx_path = onnx;
+  try {
+    PersonClassifier c(broken);
+    ADD_FAILURE() << onnx << " was accepted";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+  }
+}
+
 TEST(Classifier, MissingUnreadableOrWrongShapeModelFailsAtStartUp) {
-  ModelInfo m = loadModelInfo(MODEL_DIR "/person_near.yaml");
-  ModelInfo missing = m;
-  missing.onnx_path = "/nonexistent/person_near.onnx";
-  try {
-    PersonClassifier c(missing);
-    FAIL();
-  } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos);
-  }
-  ModelInfo garbage = m;
-  garbage.onnx_path = writeTemp("garbage.onnx", "not a network");
-  try {
-    PersonClassifier c(garbage);
-    FAIL();
-  } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot be read as ONNX"), std::string::npos);
-  }
-  ModelInfo rgb_only = m;
-  rgb_only.onnx_path = FIXTURES "/three_channel.onnx";
-  try {
-    PersonClassifier c(rgb_only);
-    FAIL();
-  } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("does not take a 1x4x60x80 input"), std::string::npos);
-  }
-  ModelInfo five = m;
-  five.onnx_path = FIXTURES "/five_classes.onnx";
-  try {
-    PersonClassifier c(five);
-    FAIL();
-  } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("gives 5 outputs"), std::string::npos);
-  }
+  const ModelInfo m = loadModelInfo(MODEL_DIR "/person_near.yaml");
+  expectModelError(m, "/nonexistent/person_near.onnx", "does not exist");
+  expectModelError(m, writeTemp("garbage.onnx", "not a network"), "cannot be read as ONNX");
+  expectModelError(m, FIXTURES "/three_channel.onnx", "does not take a 1x4x60x80 input");
+  expectModelError(m, FIXTURES "/five_classes.onnx", "gives 5 outputs");
 }
 
 TEST(ModelInfo, RejectsBrokenDescriptions) {

@@ -29,14 +29,7 @@ void evaluate(DatasetConfig cfg, const char* name) {
   int correct = 0, close = 0, close_found = 0;
   for (int i = 0; i < cfg.frames; ++i) {
     const LabelledFrame f = g.frame(i);
-    FrameView v{f.frame.width,
-                f.frame.height,
-                "rgb8",
-                "32FC1",
-                f.frame.rgb.data(),
-                static_cast<size_t>(3 * f.frame.width),
-                f.frame.depth.data(),
-                sizeof(float) * f.frame.width};
+    const FrameView v = frameView(f.frame);
     // Frames without any depth brake the node before the network sees them.
     const bool predicted = frameProblem(v, c.info()) || c.pNear(makeBlob(v, c.info())) >= 0.5f;
     const bool ok = predicted == f.near;

@@ -6,12 +6,16 @@
 #include <string>
 
 #include "ekf_dqn_safety/dataset.h"
+#include "ekf_dqn_safety/preprocess.h"
 
 namespace ekf_dqn_safety {
 
 // The `camera:` block of a sensors.yaml, so a dataset matches the deployed camera.
 // Throws std::runtime_error naming the file and key on a bad or missing value.
 ekf_dqn_sim::CameraConfig loadCameraConfig(const std::string& sensors_yaml);
+
+// A rendered frame as the node would see it from the camera topics.
+FrameView frameView(const ekf_dqn_sim::RgbdFrame& f);
 
 class DatasetWriter {
  public:

@@ -41,6 +41,19 @@ ekf_dqn_sim::CameraConfig loadCameraConfig(const std::string& sensors_yaml) {
   return c;
 }
 
+FrameView frameView(const ekf_dqn_sim::RgbdFrame& f) {
+  FrameView v;
+  v.width = f.width;
+  v.height = f.height;
+  v.rgb_encoding = "rgb8";
+  v.depth_encoding = "32FC1";
+  v.rgb = f.rgb.data();
+  v.rgb_step = static_cast<std::size_t>(3 * f.width);
+  v.depth = f.depth.data();
+  v.depth_step = sizeof(float) * f.width;
+  return v;
+}
+
 DatasetWriter::DatasetWriter(const std::string& dir) : dir_(dir) {
   std::filesystem::create_directories(dir);
   rgb_.open(dir + "/rgb.u8", std::ios::binary);
