@@ -9,6 +9,7 @@ import threading
 import time
 import unittest
 
+import rosgraph
 import rospy
 import rostest
 
@@ -56,6 +57,14 @@ class SafetyStack(unittest.TestCase):
     def test_every_contract_topic_carries_data(self):
         silent = [t for t, n in self.counts.items() if n == 0]
         self.assertEqual(silent, [], self.counts)
+
+    def test_base_and_ekf_obey_the_gated_command(self):
+        _, subscribers, _ = rosgraph.Master(rospy.get_name()).getSystemState()
+        subscribers = dict(subscribers)
+        self.assertIn('/ekf', subscribers.get('/cmd_vel', []))
+        self.assertIn('/simulator', subscribers.get('/cmd_vel', []))
+        self.assertEqual(sorted(n for n in subscribers.get('/nav/cmd_vel', [])
+                                if n != rospy.get_name()), ['/safety'])
 
     def test_episodes_record_braking(self):
         for row in self.rows:
