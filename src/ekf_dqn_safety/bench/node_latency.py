@@ -30,7 +30,7 @@ def run_graph(port, safety, ticks):
                               '--ticks', str(ticks), '--safety', str(int(safety))],
                              env=env, stdout=subprocess.PIPE, universal_newlines=True,
                              timeout=600)
-        return [float(v) for v in out.stdout.split()]
+        return [float(v) for v in out.stdout.strip().splitlines()[-1].split()]
     finally:
         launch.terminate()
         launch.wait()
@@ -44,6 +44,10 @@ def client(ticks, safety):
     from ekf_dqn_msgs.msg import MissionStatus
     from ekf_dqn_msgs.srv import ResetEpisode
 
+    import rosgraph
+    deadline = time.monotonic() + 30
+    while not rosgraph.is_master_online() and time.monotonic() < deadline:
+        time.sleep(0.1)
     rospy.init_node('latency_bench', disable_signals=True)
     cond = threading.Condition()
     status, arrived, gated = {}, {}, {}
