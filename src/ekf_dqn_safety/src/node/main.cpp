@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
     ekf_dqn_safety::SafetyRos node(nh, pnh);
     ros::spin();
   } catch (const std::exception& e) {
-    ROS_FATAL_STREAM("safety: " << e.what());
+    ROS_FATAL_STREAM(ros::this_node::getName() << ": " << e.what());
     return 1;
   }
   return 0;

@@ -42,6 +42,8 @@ BrakingConfig checked(const BrakingConfig& c) {
   return c;
 }
 
+const char* name() { return ros::this_node::getName().c_str(); }
+
 double wallNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -74,7 +76,7 @@ SafetyRos::SafetyRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   const auto hints = ros::TransportHints().tcpNoDelay();
   cmd_sub_ = nh.subscribe("nav/cmd_vel", 10, &SafetyRos::onCommand, this, hints);
   if (!opt_.enabled) {
-    ROS_WARN("safety: disabled (~enabled false): nav/cmd_vel passes to cmd_vel unchanged");
+    ROS_WARN("%s: disabled (~enabled false): nav/cmd_vel passes to cmd_vel unchanged", name());
     return;
   }
   cv::setNumThreads(opt_.threads);
@@ -87,9 +89,9 @@ SafetyRos::SafetyRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
   }
   const ModelInfo& m = classifier_->info();
   ROS_INFO(
-      "safety: %s (%s), %dx%d, threshold %.2f, release after %d clear frames, camera "
+      "%s: %s (%s), %dx%d, threshold %.2f, release after %d clear frames, camera "
       "timeout %.2f s%s",
-      m.onnx_path.c_str(), m.arch.c_str(), m.width, m.height, opt_.braking.threshold,
+      name(), m.onnx_path.c_str(), m.arch.c_str(), m.width, m.height, opt_.braking.threshold,
       opt_.braking.clear_frames, opt_.braking.camera_timeout, opt_.lockstep ? ", lockstep" : "");
 }
 
@@ -108,7 +110,7 @@ void SafetyRos::classify(const ImagePtr& rgb, const ImagePtr& depth) {
   Decision d;
   if (const auto problem = frameProblem(f, classifier_->info())) {
     ++bad_frames_;
-    ROS_WARN_THROTTLE(5.0, "safety: braking on a frame it cannot classify: %s (%u so far)",
+    ROS_WARN_THROTTLE(5.0, "%s: braking on a frame it cannot classify: %s (%u so far)", name(),
                       problem->c_str(), bad_frames_);
     d = policy_.onBadFrame(stamp, *problem);
   } else {
@@ -149,7 +151,7 @@ void SafetyRos::onCommand(const geometry_msgs::TwistStampedConstPtr& m) {
     return;
   }
   if (!gate_.addCommand(m->header.stamp.toNSec(), *m, wallNow()))
-    ROS_WARN_THROTTLE(5.0, "safety: a second or late command for stamp %.3f was dropped",
+    ROS_WARN_THROTTLE(5.0, "%s: a second or late command for stamp %.3f was dropped", name(),
                       m->header.stamp.toSec());
   releaseReady();
 }
@@ -160,12 +162,12 @@ void SafetyRos::releaseReady() {
   for (const auto& r : gate_.release(wallNow())) {
     Decision d;
     if (r.frame_missing) {
-      ROS_WARN_THROTTLE(5.0, "safety: the frame of tick %.3f did not come within %.1f s: braking",
-                        r.command.header.stamp.toSec(), opt_.frame_wait);
+      ROS_WARN_THROTTLE(5.0, "%s: the frame of tick %.3f did not come within %.1f s: braking",
+                        name(), r.command.header.stamp.toSec(), opt_.frame_wait);
       d = policy_.onMissingFrame(r.command.header.stamp.toSec());
     } else {
       if (r.manifest_missing)
-        ROS_WARN_THROTTLE(5.0, "safety: no mission/status for tick %.3f within %.1f s",
+        ROS_WARN_THROTTLE(5.0, "%s: no mission/status for tick %.3f within %.1f s", name(),
                           r.command.header.stamp.toSec(), opt_.frame_wait);
       d = policy_.forCommand(r.command.header.stamp.toSec());
     }
