@@ -67,6 +67,7 @@ add_dependencies(safety_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(safety_node safety_core ${catkin_LIBRARIES})
 install(TARGETS safety_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS bench/node_latency.py scripts/train_classifier.py
+  test/bad_start_client.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -86,6 +87,7 @@ if(CATKIN_ENABLE_TESTING)
     FIXTURES="${_pkg_real}/test/fixtures")
   catkin_add_gtest(test_safety_dataset test/test_dataset.cpp test/test_model_accuracy.cpp)
   target_link_libraries(test_safety_dataset safety_dataset safety_core GTest::gtest_main)
+  add_rostest(test/bad_start.test DEPENDENCIES safety_node)
   target_compile_definitions(test_safety_dataset PRIVATE MODEL_DIR="${_pkg_real}/models"
     REPO_DIR="${_repo}")
 endif()
