@@ -33,6 +33,8 @@ def main():
     ap.add_argument('--make-dataset', default=os.path.join(
         ROOT, 'catkin_ws', 'devel', 'lib', 'ekf_dqn_safety', 'make_dataset'))
     ap.add_argument('--resume', action='store_true')
+    ap.add_argument('--evaluate-only', action='store_true',
+                    help='re-evaluate the model in --out on the held-out sets, rewrite its card')
     args = ap.parse_args()
     torch.set_num_threads(os.cpu_count() or 1)
     try:
@@ -42,8 +44,12 @@ def main():
             cfg['arch'] = args.arch
             cfg['pretrained'] = cfg['pretrained'] and args.arch == 'mobilenet_v2'
         command = ' '.join(['src/ekf_dqn_safety/scripts/train_classifier.py'] + sys.argv[1:])
-        pipeline.run(cfg, ROOT, args.work, args.out, args.make_dataset, args.resume,
-                     log=log, command=command)
+        if args.evaluate_only:
+            pipeline.evaluate_only(cfg, ROOT, args.work, args.out, args.make_dataset, log,
+                                   command)
+        else:
+            pipeline.run(cfg, ROOT, args.work, args.out, args.make_dataset, args.resume,
+                         log=log, command=command)
     except (pipeline.PipelineError, OSError, yaml.YAMLError) as e:
         sys.exit('train_classifier: %s' % e)
 

@@ -74,8 +74,15 @@ def inputs(ds):
 
 
 def evaluate_opencv(onnx_path, ds, threshold):
-    p = export.opencv_probabilities(onnx_path, inputs(ds))[:, 1]
-    return metrics.summary(ds.near, p >= threshold, ds.labels['nearest_distance'])
+    """The deployed path: frames without any valid depth never reach the network (the node
+    brakes on them), so they are counted apart; the rest is classified by cv::dnn."""
+    has_depth = np.isfinite(ds.depth).reshape(len(ds), -1).any(axis=1)
+    p = export.opencv_probabilities(onnx_path, inputs(ds)[has_depth])[:, 1]
+    s = metrics.summary(ds.near[has_depth], p >= threshold,
+                        ds.labels['nearest_distance'][has_depth])
+    s['frames_without_depth'] = int((~has_depth).sum())
+    s['frames_without_depth_near'] = int(ds.near[~has_depth].sum())
+    return s
 
 
 def write_samples(out_dir, ds, x, ref):
@@ -90,6 +97,35 @@ def write_samples(out_dir, ds, x, ref):
         yaml.safe_dump({'frames': int(len(idx)), 'width': int(ds.rgb.shape[2]),
                         'height': int(ds.rgb.shape[1]), 'near': ds.near[idx].tolist(),
                         'p_near_torch': [float(v) for v in ref[idx, 1]]}, f)
+
+
+def write_outputs(out_dir, info, onnx_path, command):
+    with open(os.path.join(out_dir, 'person_near.yaml'), 'w') as f:
+        f.write('# Written by %s; read by safety_node (preprocessing) and the model card.\n'
+                % command)
+        yaml.safe_dump(info, f, sort_keys=False)
+    model_card.write(os.path.join(out_dir, 'MODEL_CARD.md'), info, os.path.getsize(onnx_path))
+
+
+def evaluate_only(cfg, root, work, out_dir, binary, log, command):
+    """Re-evaluates the model in out_dir on the held-out sets and rewrites its description
+    and card (training history kept)."""
+    check_config(cfg)
+    with open(os.path.join(out_dir, 'person_near.yaml')) as f:
+        info = yaml.safe_load(f)
+    onnx_path = os.path.join(out_dir, info['onnx'])
+    info['held_out'] = {}
+    for name in cfg['datasets']:
+        if name in SPLITS:
+            continue
+        s = evaluate_opencv(onnx_path, make_dataset(binary, root, cfg, name, work),
+                            cfg['threshold'])
+        info['held_out'][name] = s
+        log('%s: accuracy %.4f, recall <= 0.8 m %.4f, %d frames without depth' % (
+            name, s['accuracy'], s['recall_within_0.8m'], s['frames_without_depth']))
+    info['evaluated_by'] = command
+    write_outputs(out_dir, info, onnx_path, info['command'])
+    return info
 
 
 def run(cfg, root, work, out_dir, binary, resume, log, command):
@@ -146,11 +182,7 @@ def run(cfg, root, work, out_dir, binary, resume, log, command):
         'dataset_stats': {n: {k: d.meta[k] for k in ('frames', 'near_frames', 'ambiguous_dropped')}
                           for n, d in data.items()},
     }
-    with open(os.path.join(out_dir, 'person_near.yaml'), 'w') as f:
-        f.write('# Written by %s; read by safety_node (preprocessing) and the model card.\n'
-                % command)
-        yaml.safe_dump(info, f, sort_keys=False)
-    model_card.write(os.path.join(out_dir, 'MODEL_CARD.md'), info, os.path.getsize(onnx_path))
+    write_outputs(out_dir, info, onnx_path, command)
     log('wrote %s (%.1f MB), OpenCV parity %.1e' % (
         onnx_path, os.path.getsize(onnx_path) / 1e6, worst))
     return info
