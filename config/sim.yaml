@@ -19,3 +19,4 @@ base_frame: base_link
 start_sigma_xy: 0.05        # m, initialpose covariance
 start_sigma_theta: 0.05     # rad
 initialpose_noise: false    # true: initialpose = start + N(0, start_sigma_*), not the exact start
+people_yield: false         # true: people wait while their next step would touch the robot

@@ -26,6 +26,8 @@
   <arg name="safety" default="false"
        doc="true: the camera safety node gates the learner's command (nav/cmd_vel -> cmd_vel)"/>
   <arg name="safety_enabled" default="true" doc="false: the safety node passes every command"/>
+  <arg name="people_yield" default=""
+       doc="true: people wait while their next step would touch the robot; empty: config/sim.yaml's"/>
 
   <!-- With the safety node, the base and the EKF obey its gated cmd_vel; without it, the
        learner's nav/cmd_vel directly. -->
@@ -36,6 +38,7 @@
     <arg name="ekf" value="$(arg ekf)"/>
     <arg name="cmd_vel" value="$(eval 'cmd_vel' if arg('safety') else 'nav/cmd_vel')"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="people_yield" value="$(arg people_yield)"/>
   </include>
 
   <include if="$(arg safety)" file="$(dirname)/safety.launch">

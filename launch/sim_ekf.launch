@@ -7,6 +7,7 @@
   <arg name="ekf" default="true"/>
   <arg name="cmd_vel" default="cmd_vel"/>
   <arg name="output" default="log"/>
+  <arg name="people_yield" default=""/>
 
   <include file="$(dirname)/simulator.launch">
     <arg name="task" value="$(arg task)"/>
@@ -14,6 +15,7 @@
     <arg name="config_dir" value="$(arg config_dir)"/>
     <arg name="cmd_vel" value="$(arg cmd_vel)"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="people_yield" value="$(arg people_yield)"/>
   </include>
 
   <node if="$(arg ekf)" pkg="ekf_dqn_estimation" type="ekf_node" name="ekf" output="$(arg output)"

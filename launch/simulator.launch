@@ -7,6 +7,7 @@
   <arg name="mode" default="lockstep" doc="lockstep | realtime"/>
   <arg name="cmd_vel" default="cmd_vel" doc="the command topic the base obeys"/>
   <arg name="output" default="log"/>
+  <arg name="people_yield" default="" doc="true/false overrides config/sim.yaml people_yield"/>
 
   <param name="/use_sim_time" value="true"/>
   <node pkg="ekf_dqn_sim" type="simulator_node" name="simulator" output="$(arg output)"
@@ -18,6 +19,8 @@
     <rosparam file="$(arg config_dir)/tasks/$(arg task)/simulator.yaml" command="load"/>
     <param name="world_file" value="$(arg world)"/>
     <param name="mode" value="$(arg mode)"/>
+    <param if="$(eval arg('people_yield') != '')" name="people_yield"
+           value="$(arg people_yield)" type="bool"/>
     <remap from="cmd_vel" to="$(arg cmd_vel)"/>
   </node>
 </launch>

@@ -82,6 +82,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sim_core
     test/test_kinematics.cpp
     test/test_mission.cpp
+    test/test_people_yield.cpp
     test/test_sensors.cpp
     test/test_camera.cpp
     test/test_world_file.cpp

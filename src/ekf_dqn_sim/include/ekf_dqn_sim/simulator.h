@@ -32,6 +32,10 @@ struct SimConfig {
   // Report the start pose with a N(0, start_sigma_*) error drawn per episode (its own
   // stream), as an operator's pose estimate would be, instead of the exact start.
   bool initialpose_noise = false;
+  // People stop walking while their next step would touch the robot, and go on once it
+  // has moved out of their way (as people do), instead of walking through a standing
+  // robot. false: every person follows the closed-form path of people.h.
+  bool people_yield = false;
 };
 
 // A SimConfig value outside its allowed range. param() is the parameter's name
@@ -93,16 +97,23 @@ class Simulator {
   const SimConfig& config() const { return cfg_; }
   uint64_t seed() const { return seed_; }
   std::vector<Vec2> peopleAt(double t) const;
+  // Where the people stand at the current tick (with people_yield, after their waits).
+  const std::vector<Vec2>& people() const { return people_now_; }
 
   // NaN, Inf and |w| > max_wheel_speed are rejected with a reason.
   static bool validCommand(const WheelSpeeds& w, const RobotParams& r, std::string* why);
 
  private:
   bool poseFree(const Pose2D& p, std::string* why) const;
+  // Advances every person's walking time by dt (unless it yields) and returns where
+  // they stand; `t` is the tick time the closed-form paths use when nobody yields.
+  std::vector<Vec2> walkPeople(double t, double dt, const Pose2D& robot);
   void measure(const BodyTwist& previous);
 
   WorldConfig world_;
   SimConfig cfg_;
+  std::vector<double> walked_;  // per person: seconds of walking so far this episode
+  std::vector<Vec2> people_now_;
   PhysicsWorld physics_;
   Mission mission_;
   RayCaster caster_;

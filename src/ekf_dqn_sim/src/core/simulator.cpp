@@ -42,6 +42,27 @@ std::vector<Vec2> Simulator::peopleAt(double t) const {
   return out;
 }
 
+std::vector<Vec2> Simulator::walkPeople(double t, double dt, const Pose2D& robot) {
+  BoxSpec body;
+  body.center = {robot.x, robot.y};
+  body.size_x = cfg_.robot.length;
+  body.size_y = cfg_.robot.width;
+  body.yaw = robot.theta;
+  std::vector<Vec2> out;
+  out.reserve(world_.people.size());
+  for (size_t i = 0; i < world_.people.size(); ++i) {
+    const PersonSpec& p = world_.people[i];
+    if (!cfg_.people_yield) {
+      walked_[i] = t;  // the closed form, bit for bit
+    } else {
+      const Vec2 next = personPosition(p, walked_[i] + dt);
+      if (circleBoxDistance(next, body) >= p.radius) walked_[i] += dt;
+    }
+    out.push_back(personPosition(p, walked_[i]));
+  }
+  return out;
+}
+
 bool Simulator::poseFree(const Pose2D& p, std::string* why) const {
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta)) {
     *why = "start pose is not finite";
@@ -94,9 +115,10 @@ ResetResult Simulator::reset(uint64_t seed, bool randomize_start,
   }
   seed_ = seed;
   physics_.placeRobot(pose);
-  const auto people = peopleAt(0.0);
-  physics_.placePeople(people);
-  caster_.setPeople(people);
+  walked_.assign(world_.people.size(), 0.0);
+  people_now_ = peopleAt(0.0);
+  physics_.placePeople(people_now_);
+  caster_.setPeople(people_now_);
   mission_.reset({pose.x, pose.y});
   gps_.reset(seed);
   imu_.reset(seed);
@@ -147,7 +169,7 @@ void Simulator::step(const WheelSpeeds& wheels) {
   mission_.beginTick();
   for (int i = 0; i < cfg_.substeps; ++i) {
     const double t = (static_cast<double>(tick) * cfg_.substeps + i + 1) * dt;
-    physics_.placePeople(peopleAt(t));
+    physics_.placePeople(walkPeople(t, dt, physics_.robotPose()));
     physics_.step(twist, dt);
     const Contact c = physics_.contact();
     if (c.obstacle || c.person) {
@@ -159,9 +181,12 @@ void Simulator::step(const WheelSpeeds& wheels) {
   }
   const Pose2D after = physics_.robotPose();
   const double tick_end = (tick + 1) * cfg_.control_period;
-  const auto people = peopleAt(tick_end);
-  physics_.placePeople(people);
-  caster_.setPeople(people);
+  people_now_.clear();
+  for (size_t i = 0; i < world_.people.size(); ++i)
+    people_now_.push_back(
+        personPosition(world_.people[i], cfg_.people_yield ? walked_[i] : tick_end));
+  physics_.placePeople(people_now_);
+  caster_.setPeople(people_now_);
   mission_.endTick({after.x, after.y});
 
   out_.truth = after;

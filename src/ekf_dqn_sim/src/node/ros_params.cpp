@@ -154,6 +154,7 @@ SimConfig loadSimConfig(const ros::NodeHandle& pnh) {
   get(pnh, "start_sigma_xy", c.start_sigma_xy);
   get(pnh, "start_sigma_theta", c.start_sigma_theta);
   get(pnh, "initialpose_noise", c.initialpose_noise);
+  get(pnh, "people_yield", c.people_yield);
 
   const ros::NodeHandle r(pnh, "robot");
   get(r, "wheel_radius", c.robot.wheel_radius);
