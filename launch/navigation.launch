@@ -26,6 +26,7 @@
   <arg name="safety" default="false"
        doc="true: the camera safety node gates the learner's command (nav/cmd_vel -> cmd_vel)"/>
   <arg name="safety_enabled" default="true" doc="false: the safety node passes every command"/>
+  <arg name="safety_clear_frames" default="" doc="safety node ~clear_frames; empty: its config's"/>
   <arg name="people_yield" default=""
        doc="true: people wait while their next step would touch the robot; empty: config/sim.yaml's"/>
 
@@ -43,6 +44,7 @@
 
   <include if="$(arg safety)" file="$(dirname)/safety.launch">
     <arg name="enabled" value="$(arg safety_enabled)"/>
+    <arg name="clear_frames" value="$(arg safety_clear_frames)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
     <arg name="output" value="$(arg output)"/>
   </include>

@@ -5,8 +5,9 @@ drives `track_people.yaml` for the same greedy episodes with the safety node on 
     scripts/safety_scenario.py [--seed 0] [--episodes 150] [--eval-episodes 50] [--jobs 2]
 
 1. trains runs/safety_scenario/policy (skipped when it has a final checkpoint);
-2. evaluates its final checkpoint on track_people.yaml, safety node on and off, in parallel
-   (same seed, so the same starts and the same walkers);
+2. evaluates its final checkpoint on track_people.yaml, safety node on and off (same seed,
+   so the same starts and the same walkers), twice: with the world's people walking blind
+   (through a robot in their way) and with people who wait for it (`people_yield`);
 3. writes docs/results/safety_scenario.{md,json}.
 Each ROS graph has its own master port; its output is in <run folder>/launch.log.
 """
@@ -25,6 +26,11 @@ from experiments import claim_port  # noqa: E402
 from ekf_dqn_learning import safety_report  # noqa: E402
 
 WORLD = os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')
+# How the world's walkers treat a robot in their way (sim.yaml people_yield).
+PEOPLE = {'blind': 'false', 'yielding': 'true'}
+PEOPLE_TITLES = {
+    'blind': 'People walk blind (people_yield false): they walk into a robot in their way',
+    'yielding': 'People wait for a robot in their way (people_yield true)'}
 
 
 def launch(run_dir, args, first_port):
@@ -66,6 +72,12 @@ def main():
     ap.add_argument('--runs-root', default=os.path.join(ROOT, 'runs', 'safety_scenario'))
     ap.add_argument('--results', default=os.path.join(ROOT, 'docs', 'results'))
     ap.add_argument('--first-port', type=int, default=11511)
+    ap.add_argument('--eval-seed', type=int, help='seed of the evaluation episodes '
+                    '(default: --seed); study seeds keep the report seed\'s episodes unseen')
+    ap.add_argument('--clear-frames', type=int, help='safety node ~clear_frames '
+                    '(default: config/safety/safety_node.yaml)')
+    ap.add_argument('--name', default='safety_scenario',
+                    help='runs_root/NAME/ and docs/results/NAME.{md,json}')
     args = ap.parse_args()
     if args.episodes < 1 or args.eval_episodes < 1:
         sys.exit('safety_scenario: --episodes and --eval-episodes must be >= 1')
@@ -83,38 +95,55 @@ def main():
         if wait_all([proc], ['policy']) or not os.path.isfile(final):
             sys.exit('safety_scenario: training failed, see %s/launch.log' % policy)
 
-    runs = {c: os.path.join(args.runs_root, c) for c in safety_report.CONDITIONS}
-    todo = [c for c in safety_report.CONDITIONS if not complete_eval(runs[c], args.eval_episodes)]
-    procs = []
-    for c in todo:
-        print('evaluating on track_people, %s (%d episodes)' % (c, args.eval_episodes),
-              flush=True)
-        procs.append(launch(runs[c], [
-            'mode:=evaluate', 'checkpoint:=%s' % final, 'seed:=%d' % args.seed,
-            'eval_episodes:=%d' % args.eval_episodes, 'world:=%s' % WORLD,
-            'safety:=%s' % str(c == 'safety_on').lower()], args.first_port))
-    failed = wait_all(procs, todo)
-    if failed:
-        sys.exit('safety_scenario: %s failed, see their launch.log' % ', '.join(failed))
+    eval_seed = args.seed if args.eval_seed is None else args.eval_seed
+    extra = [] if args.clear_frames is None else ['safety_clear_frames:=%d' % args.clear_frames]
+    results = {}
+    for people, yield_arg in PEOPLE.items():
+        runs = {c: os.path.join(args.runs_root, args.name, people, c)
+                for c in safety_report.CONDITIONS}
+        todo = [c for c in safety_report.CONDITIONS
+                if not complete_eval(runs[c], args.eval_episodes)]
+        procs = []
+        for c in todo:
+            print('evaluating on track_people, %s people, %s (%d episodes)'
+                  % (people, c, args.eval_episodes), flush=True)
+            procs.append(launch(runs[c], [
+                'mode:=evaluate', 'checkpoint:=%s' % final, 'seed:=%d' % eval_seed,
+                'eval_episodes:=%d' % args.eval_episodes, 'world:=%s' % WORLD,
+                'people_yield:=%s' % yield_arg,
+                'safety:=%s' % str(c == 'safety_on').lower()] + extra, args.first_port))
+        failed = wait_all(procs, todo)
+        if failed:
+            sys.exit('safety_scenario: %s failed, see their launch.log' % ', '.join(failed))
+        metrics = {c: safety_report.condition_metrics(
+            safety_report.read_episodes(os.path.join(runs[c], 'eval_episodes.csv')),
+            safety_report.read_episodes(os.path.join(runs[c], 'eval_trajectory.csv')))
+            for c in safety_report.CONDITIONS}
+        results[people] = {'metrics': metrics, 'comparison': safety_report.compare(
+            metrics['safety_off'], metrics['safety_on'])}
 
-    metrics = {c: safety_report.condition_metrics(
-        safety_report.read_episodes(os.path.join(runs[c], 'eval_episodes.csv')))
-        for c in safety_report.CONDITIONS}
-    comparison = safety_report.compare(metrics['safety_off'], metrics['safety_on'])
-    command = 'scripts/safety_scenario.py ' + ' '.join(sys.argv[1:])
+    command = ('scripts/safety_scenario.py ' + ' '.join(sys.argv[1:])).strip()
     os.makedirs(args.results, exist_ok=True)
-    with open(os.path.join(args.results, 'safety_scenario.json'), 'w') as f:
-        json.dump({'command': command.strip(), 'seed': args.seed, 'episodes': args.episodes,
-                   'eval_episodes': args.eval_episodes, 'metrics': metrics,
-                   'comparison': comparison}, f, indent=2, sort_keys=True)
+    with open(os.path.join(args.results, args.name + '.json'), 'w') as f:
+        json.dump({'command': command, 'seed': args.seed, 'eval_seed': eval_seed,
+                   'clear_frames': args.clear_frames, 'episodes': args.episodes,
+                   'eval_episodes': args.eval_episodes, 'results': results}, f, indent=2,
+                  sort_keys=True)
         f.write('\n')
     text = ('# People scenario: the safety node on and off\n\n'
             'Written by `%s`. One EKF-DQN(1) policy (default config, seed %d, %d training '
-            'episodes on `track.yaml`, no people) drives `track_people.yaml` greedily for the '
-            'same %d episodes (same starts, same walkers) with the safety node on and off.\n\n'
-            % (command.strip(), args.seed, args.episodes, args.eval_episodes)
-            + safety_report.markdown(metrics, comparison) + '\n')
-    with open(os.path.join(args.results, 'safety_scenario.md'), 'w') as f:
+            'episodes on `track.yaml`) drives `track_people.yaml` greedily for the same %d '
+            'episodes (evaluation seed %d: same starts, same walkers) with the safety node on '
+            'and off (`clear_frames` %s).\n'
+            % (command, args.seed, args.episodes, args.eval_episodes, eval_seed,
+               'of config/safety/safety_node.yaml' if args.clear_frames is None
+               else args.clear_frames))
+    for people, title in PEOPLE_TITLES.items():
+        r = results[people]
+        table = safety_report.markdown(r['metrics'], r['comparison'])
+        text += '\n## %s\n\n%s\n' % (title, table)
+
+    with open(os.path.join(args.results, args.name + '.md'), 'w') as f:
         f.write(text)
     print(text)
 

@@ -6,7 +6,7 @@ from ekf_dqn_learning import safety_report
 def rows(n, person=0, success=0, braked=0):
     out = []
     for i in range(n):
-        out.append({'hit_person': int(i < person), 'collision': 0,
+        out.append({'episode': str(i), 'hit_person': int(i < person), 'collision': 0,
                     'success': int(person <= i < person + success), 'timeout': 0,
                     'steps': 100, 'sim_s': 50.0, 'safety_braked': int(i < braked),
                     'safety_braked_ticks': 3 * int(i < braked)})
@@ -32,6 +32,15 @@ def test_goal_not_met_when_success_drops():
     on = safety_report.condition_metrics(rows(50, person=0, success=30))
     c = safety_report.compare(off, on)
     assert c['goal_met'] is False
+
+
+def test_standing_hits_count_episodes_that_ended_still():
+    episodes = [{'episode': '0', 'hit_person': 1}, {'episode': '1', 'hit_person': 1},
+                {'episode': '2', 'hit_person': 0}]
+    trajectory = [{'episode': '0', 'x': 0.0, 'y': 0.0}, {'episode': '0', 'x': 0.0, 'y': 0.0},
+                  {'episode': '1', 'x': 0.0, 'y': 0.0}, {'episode': '1', 'x': 0.1, 'y': 0.0},
+                  {'episode': '2', 'x': 0.0, 'y': 0.0}, {'episode': '2', 'x': 0.0, 'y': 0.0}]
+    assert safety_report.standing_hits(episodes, trajectory) == 1
 
 
 def test_no_collisions_without_the_node_is_not_measurable():

@@ -14,7 +14,21 @@ def read_episodes(path):
         return list(csv.DictReader(stream))
 
 
-def condition_metrics(rows):
+def standing_hits(episode_rows, trajectory_rows, still=0.01):
+    """Episodes that ended on a person while the robot stood (it moved less than `still`
+    metres over its last tick): the person walked into it."""
+    last = {}
+    for r in trajectory_rows:
+        last.setdefault(r['episode'], []).append((float(r['x']), float(r['y'])))
+    count = 0
+    for r in episode_rows:
+        path = last.get(r['episode'], [])
+        if int(r['hit_person']) and len(path) >= 2 and math.dist(path[-1], path[-2]) < still:
+            count += 1
+    return count
+
+
+def condition_metrics(rows, trajectory_rows=()):
     n = len(rows)
 
     def count(col):
@@ -31,6 +45,7 @@ def condition_metrics(rows):
         'mean_steps': sum(steps) / n if n else math.nan,
         'braked_episodes': count('safety_braked'),
         'braked_ticks': count('safety_braked_ticks'),
+        'person_collisions_standing': standing_hits(rows, trajectory_rows),
     }
 
 
@@ -58,6 +73,7 @@ def compare(off, on):
 def markdown(metrics, comparison):
     off, on = metrics['safety_off'], metrics['safety_on']
     rows = [('episodes', 'episodes', '%d'), ('collisions with people', 'person_collisions', '%d'),
+            ('… of them with the robot standing', 'person_collisions_standing', '%d'),
             ('wall / obstacle collisions', 'wall_collisions', '%d'),
             ('timeouts', 'timeouts', '%d'), ('mission success', 'success_rate', '%.1f %%'),
             ('mean episode time (sim s)', 'mean_episode_s', '%.1f'),
