@@ -22,6 +22,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'scripts'))
 
 from experiments import claim_port  # noqa: E402
+from person_hits import breakdown, table  # noqa: E402
 
 from ekf_dqn_learning import safety_report  # noqa: E402
 
@@ -140,8 +141,14 @@ def main():
                else args.clear_frames))
     for people, title in PEOPLE_TITLES.items():
         r = results[people]
-        table = safety_report.markdown(r['metrics'], r['comparison'])
-        text += '\n## %s\n\n%s\n' % (title, table)
+        summary = safety_report.markdown(r['metrics'], r['comparison'])
+        text += '\n## %s\n\n%s\n' % (title, summary)
+        if people == 'blind':
+            hits = {c: breakdown(os.path.join(args.runs_root, args.name, people, c), WORLD,
+                                 0.5) for c in safety_report.CONDITIONS}
+            text += ('\nWhere the robot met the walker that ended the episode (nearest walker '
+                     'at the last tick; "front" = within the camera\'s half field of view, '
+                     '`scripts/person_hits.py`):\n\n%s\n' % table(hits))
 
     with open(os.path.join(args.results, args.name + '.md'), 'w') as f:
         f.write(text)

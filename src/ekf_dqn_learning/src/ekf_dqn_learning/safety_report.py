@@ -83,11 +83,12 @@ def markdown(metrics, comparison):
     for label, key, fmt in rows:
         lines.append('| %s | %s | %s |' % (label, fmt % off[key], fmt % on[key]))
     c = comparison
-    reduction = ('n/a (none without it)' if math.isnan(c['person_collision_reduction_pct'])
-                 else '%.0f %%' % c['person_collision_reduction_pct'])
+    r = c['person_collision_reduction_pct']
+    reduction = ('n/a (none without it)' if math.isnan(r) else
+                 '%.0f %% fewer' % r if r >= 0 else '%.0f %% more' % -r)
     goal = {True: 'met', False: 'not met', None: 'not measurable'}[c['goal_met']]
     lines += ['',
-              '- Collisions with people: %s fewer with the safety node (Fisher exact p = %.2g);'
+              '- Collisions with people: %s with the safety node (Fisher exact p = %.2g);'
               ' the paper reports about 50 %% fewer.' % (reduction, c['person_collision_p']),
               '- Mission success: %+.1f points (p = %.2g).'
               % (c['success_change_points'], c['success_p']),
