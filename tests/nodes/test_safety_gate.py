@@ -69,7 +69,9 @@ class SafetyGate(unittest.TestCase):
         cls.nav = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10)
         rospy.wait_for_service('sim/reset', timeout=30)
         deadline = time.monotonic() + 30
-        while cls.nav.get_num_connections() < 1 and time.monotonic() < deadline:
+        # A relayed frame published before the safety node's link is up would be lost.
+        pubs = [cls.nav] + list(getattr(cls, 'relay_pubs', {}).values())
+        while any(p.get_num_connections() < 1 for p in pubs) and time.monotonic() < deadline:
             time.sleep(0.05)
         cls.boot = cls.status.wait(lambda m: min(m, default=None), 30)
         time.sleep(0.5)  # every subscriber's link is up before the episode starts
