@@ -7,13 +7,15 @@ WS := catkin_ws
 CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
 	-DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror"
 JOBS ?= 2
-# make run ALGO=dqn SEED=3 EPISODES=50 RUN=name RECORD=1 TASK=paper (empty = run.sh's defaults)
+# make run ALGO=dqn SEED=3 EPISODES=50 RUN=name RECORD=1 TASK=paper OVERWRITE=1
+# (empty = run.sh's defaults)
 ALGO ?=
 TASK ?=
 SEED ?=
 EPISODES ?=
 RUN ?=
 RECORD ?=
+OVERWRITE ?=
 
 .PHONY: deps build test run study reproduce reproduce-paper bench lint clean
 
@@ -27,7 +29,8 @@ test: build
 	scripts/run_tests.sh
 
 run: build
-	ALGO=$(ALGO) TASK=$(TASK) SEED=$(SEED) EPISODES=$(EPISODES) RUN=$(RUN) RECORD=$(RECORD) scripts/run.sh
+	ALGO=$(ALGO) TASK=$(TASK) SEED=$(SEED) EPISODES=$(EPISODES) RUN=$(RUN) RECORD=$(RECORD) \
+	  OVERWRITE=$(OVERWRITE) scripts/run.sh
 
 # The learning study (docs/results/learning_study.md) and the paper's Table 2 experiment
 # (docs/results/reproduce.md): every run through the whole stack, N at a time, resumable.

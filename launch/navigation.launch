@@ -44,23 +44,25 @@
     <arg name="output" value="$(arg output)"/>
   </include>
 
+  <!-- String parameters are typed: RUN=42 names a folder "42", not an integer. The learner
+       refuses parameters it does not know (src/ekf_dqn_learning/README.md). -->
   <node if="$(arg learner)" pkg="ekf_dqn_learning" type="learner_node" name="learner"
         output="screen" required="true">
-    <param name="config" value="$(arg config_dir)/learner/$(arg algo).yaml"/>
+    <param name="config" type="str" value="$(arg config_dir)/learner/$(arg algo).yaml"/>
     <rosparam file="$(arg config_dir)/datum.yaml" command="load"/>
     <rosparam file="$(arg config_dir)/robot.yaml" command="load"/>
-    <param name="world_file" value="$(arg world)"/>
+    <param name="world_file" type="str" value="$(arg world)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="episodes" value="$(arg episodes)"/>
     <param name="eval_episodes" value="$(arg eval_episodes)"/>
     <param if="$(eval arg('evaluate') != '')" name="evaluate_after_training"
            value="$(arg evaluate)" type="bool"/>
-    <param name="run_name" value="$(arg run_name)"/>
-    <param name="runs_root" value="$(arg runs_root)"/>
+    <param name="run_name" type="str" value="$(arg run_name)"/>
+    <param name="runs_root" type="str" value="$(arg runs_root)"/>
     <param name="resume" value="$(arg resume)"/>
     <param name="overwrite" value="$(arg overwrite)"/>
-    <param name="mode" value="$(arg mode)"/>
-    <param name="checkpoint" value="$(arg checkpoint)"/>
+    <param name="mode" type="str" value="$(arg mode)"/>
+    <param name="checkpoint" type="str" value="$(arg checkpoint)"/>
     <param name="safety" value="$(arg safety)"/>
   </node>
 

@@ -4,7 +4,12 @@
 #   make run                      EKF-DQN(p=1), 150 episodes, seed 0
 #   make run ALGO=dqn SEED=3 EPISODES=50 RUN=my_run RECORD=1
 #   make run ALGO=paper/ekf_dqn_p1      the paper's literal configuration (its task: paper)
-# An interrupted run (Ctrl-C) of the same name is resumed; a finished one is kept.
+#   make run OVERWRITE=1          start the run folder afresh, deleting what it holds
+# An interrupted or killed run of the same name is resumed from its last checkpoint; a
+# finished one is kept. The exit code is 0 only when the learner finished cleanly (plain
+# roslaunch exits 0 when a required node fails: scripts/roslaunch_checked.py reads how each
+# node ended), 130 after Ctrl-C, else 1 with the failed node's error as the last lines.
+# RUNS_ROOT (default runs) and WORLD (a world file) are read from the environment.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="/usr/bin:$PATH"
@@ -23,7 +28,21 @@ seed="${SEED:-0}"
 episodes="${EPISODES:-0}"
 run="${RUN:-${algo//\//_}_seed${seed}}"
 record="${RECORD:-0}"
-folder="runs/$run"
+overwrite="${OVERWRITE:-0}"
+runs_root="${RUNS_ROOT:-runs}"
+folder="$runs_root/$run"
+
+# Named here: past this point a bad value would be blamed on the learner's config file.
+[[ $seed =~ ^[0-9]+$ ]] || { echo "make run: SEED must be a whole number >= 0, got '$seed'" >&2; exit 2; }
+[[ $episodes =~ ^[0-9]+$ ]] ||
+  { echo "make run: EPISODES must be a whole number >= 1 (empty: the config's run.episodes), got '$episodes'" >&2; exit 2; }
+[[ $record =~ ^[01]$ ]] || { echo "make run: RECORD must be 0 or 1, got '$record'" >&2; exit 2; }
+[[ $overwrite =~ ^[01]$ ]] || { echo "make run: OVERWRITE must be 0 or 1, got '$overwrite'" >&2; exit 2; }
+world_arg=()
+if [ -n "${WORLD:-}" ]; then
+  [ -f "$WORLD" ] || { echo "make run: WORLD: no file $WORLD" >&2; exit 2; }
+  world_arg=(world:="$(realpath "$WORLD")")
+fi
 
 [ -f "config/learner/$algo.yaml" ] ||
   { echo "make run: no config/learner/$algo.yaml (ALGO is one of: $(cd config/learner && ls -- *.yaml paper/*.yaml | sed 's/\.yaml//' | tr '\n' ' '))" >&2; exit 2; }
@@ -35,20 +54,28 @@ status=none
 if [ -f "$folder/summary.json" ]; then
   status=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["status"])' "$folder/summary.json")
 fi
-if [ "$status" = completed ]; then
-  echo "make run: $folder holds a finished run; pass RUN=<other name> or remove it" >&2
+if [ "$overwrite" = 1 ]; then
+  [ -d "$folder" ] && echo "make run: OVERWRITE=1: starting $folder afresh (its episodes and checkpoints are deleted)"
+elif [ "$status" = completed ]; then
+  echo "make run: $folder holds a finished run; pass RUN=<other name>, OVERWRITE=1, or remove it" >&2
   exit 2
-fi
-# A run killed too hard to write its summary still has its periodic checkpoints.
-if compgen -G "$folder/checkpoints/checkpoint_*.pt" >/dev/null; then
+# A run killed too hard to write its summary still has its checkpoints (one per episode).
+elif compgen -G "$folder/checkpoints/checkpoint_*.pt" >/dev/null; then
   echo "make run: resuming the unfinished run in $folder (status: $status)"
   resume=true
 fi
 mkdir -p "$folder"
 
+explanation=$(mktemp)
+trap 'rm -f "$explanation"' EXIT
 code=0
-roslaunch launch/navigation.launch algo:="$algo" task:="$task" seed:="$seed" episodes:="$episodes" \
-  run_name:="$run" resume:="$resume" record:="$([ "$record" = 1 ] && echo true || echo false)" || code=$?
+/usr/bin/python3 scripts/roslaunch_checked.py --log "$folder/launch.log" --explanation "$explanation" -- \
+  launch/navigation.launch algo:="$algo" task:="$task" seed:="$seed" episodes:="$episodes" \
+  runs_root:="$(realpath "$runs_root")" run_name:="$run" resume:="$resume" \
+  overwrite:="$([ "$overwrite" = 1 ] && echo true || echo false)" \
+  record:="$([ "$record" = 1 ] && echo true || echo false)" "${world_arg[@]}" || code=$?
 
-/usr/bin/python3 scripts/run_report.py "$folder" || code=1
+/usr/bin/python3 scripts/run_report.py "$folder" || { [ $code -ne 0 ] || code=1; }
+# The failed node's own error is what a user must see last, after the report.
+[ -s "$explanation" ] && cat "$explanation" >&2
 exit $code

@@ -153,8 +153,16 @@ def test_extends_cycle_is_reported(tmp_path):
     ({'dqn': {'learning_rate': float('inf')}}, 'dqn.learning_rate'),
     ({'features': {'position_center': [0.0, float('nan')]}}, 'features.position_center[1]'),
     ({'dqn': {'double_dqn': True, 'target_network': False}}, 'dqn.double_dqn'),
+    ({'dqn': {'batch_size': 65, 'replay_capacity': 64}}, 'dqn.batch_size'),
+    ({'dqn': {'learning_starts': 100, 'replay_capacity': 64}}, 'dqn.learning_starts'),
+    ({'run': {'keep_checkpoint_every': 0}}, 'run.keep_checkpoint_every'),
 ])
 def test_semantic_checks_name_the_key(override, key):
     with pytest.raises(ConfigError) as err:
         resolve(override)
     assert err.value.key == key
+
+
+def test_a_batch_as_large_as_the_memory_is_fine_and_qlearning_has_none():
+    resolve({'dqn': {'batch_size': 64, 'replay_capacity': 64}})
+    resolve({'algorithm': 'qlearning', 'dqn': {'batch_size': 65, 'replay_capacity': 64}})

@@ -6,7 +6,7 @@ import signal
 import pytest
 import torch
 
-from ekf_dqn_learning.config import resolve
+from ekf_dqn_learning.config import DEFAULTS, resolve
 from ekf_dqn_learning.errors import CheckpointError, ConfigError, LearnerError
 from ekf_dqn_learning.run_io import WALL_CLOCK_COLUMNS
 from ekf_dqn_learning.trainer import Trainer
@@ -24,7 +24,8 @@ ALGORITHMS = {
 def make_config(algorithm='dqn', episodes=6, seed=11, **run):
     overrides = dict(ALGORITHMS[algorithm])
     overrides['run'] = dict({'name': 'run', 'episodes': episodes, 'seed': seed,
-                             'checkpoint_every': 2, 'eval_episodes': 2}, **run)
+                             'checkpoint_every': 2, 'keep_checkpoint_every': 2,
+                             'eval_episodes': 2}, **run)
     overrides['epsilon'] = {'decay': 0.8}
     overrides['dqn'] = {'hidden_layers': [32, 32], 'target_network': True,
                         'target_sync_every': 50}
@@ -122,6 +123,80 @@ def test_a_dying_environment_leaves_a_resumable_run(tmp_path):
     crashed.train(resume=True)
     assert deterministic_rows(crashed.run.episodes.path) == \
         deterministic_rows(straight.run.episodes.path)
+
+
+class HardKill(BaseException):
+    """Like SIGKILL: no handler of the trainer runs (no stop checkpoint, no summary)."""
+
+
+class KilledWorld(PointRobotWorld):
+
+    def __init__(self, at_episode):
+        super().__init__()
+        self.at_episode = at_episode
+        self.resets = 0
+
+    def reset_mission(self, seed):
+        self.resets += 1
+        if self.resets == self.at_episode + 1:
+            raise HardKill()
+        return super().reset_mission(seed)
+
+
+def default_checkpoints_config(**run):
+    """make_config with the default checkpoint settings."""
+    config = make_config(**run)
+    for key in ('checkpoint_every', 'keep_checkpoint_every'):
+        config['run'][key] = DEFAULTS['run'][key]
+    return config
+
+
+@pytest.mark.parametrize('killed_after', [1, 3])
+def test_a_hard_kill_by_default_loses_no_finished_episode(tmp_path, killed_after):
+    straight, _ = train(tmp_path, 'straight', default_checkpoints_config())
+    with pytest.raises(HardKill):
+        train(tmp_path, 'killed', default_checkpoints_config(),
+              env=KilledWorld(at_episode=killed_after))
+    killed = Trainer(default_checkpoints_config(), PointRobotWorld(), runs_root=str(tmp_path),
+                     run_name='killed', handle_signals=False)
+    assert not os.path.exists(killed.run.summary_path)
+    assert len(deterministic_rows(killed.run.episodes.path)) == killed_after
+    assert killed.run.latest_checkpoint().endswith('checkpoint_%06d.pt' % killed_after)
+    killed.train(resume=True)
+    assert deterministic_rows(killed.run.episodes.path) == \
+        deterministic_rows(straight.run.episodes.path)
+
+
+def test_checkpoints_every_episode_keep_one_per_keep_checkpoint_every(tmp_path):
+    trainer, _ = train(tmp_path, 'r', make_config(episodes=7, checkpoint_every=1,
+                                                  keep_checkpoint_every=3))
+    assert sorted(os.listdir(trainer.run.checkpoint_dir)) == [
+        'checkpoint_000003.pt', 'checkpoint_000006.pt', 'checkpoint_000007.pt', 'final.pt']
+
+
+def test_episodes_without_a_checkpoint_are_never_overwritten_silently(tmp_path):
+    # A config that checkpoints rarely, killed before its first checkpoint.
+    config = make_config(checkpoint_every=5)
+    with pytest.raises(HardKill):
+        train(tmp_path, 'r', config, env=KilledWorld(at_episode=3))
+    with pytest.raises(LearnerError, match='3 finished episodes.*overwrite'):
+        train(tmp_path, 'r', config)
+    trainer = Trainer(config, PointRobotWorld(), runs_root=str(tmp_path), run_name='r',
+                      handle_signals=False)
+    assert len(deterministic_rows(trainer.run.episodes.path)) == 3
+
+
+def test_overwrite_leaves_nothing_of_the_earlier_run(tmp_path):
+    trainer, _ = train(tmp_path, 'r', make_config(episodes=6))
+    stale = trainer.run.checkpoint_path(6)
+    assert os.path.isfile(stale)
+    result = Trainer(make_config(episodes=2), PointRobotWorld(), runs_root=str(tmp_path),
+                     run_name='r', handle_signals=False).train(overwrite=True)
+    assert result.completed
+    # The 6-episode checkpoint would otherwise be resumed as if it were this run's.
+    assert sorted(os.listdir(trainer.run.checkpoint_dir)) == [
+        'checkpoint_000002.pt', 'final.pt']
+    assert len(deterministic_rows(trainer.run.episodes.path)) == 2
 
 
 def test_sigterm_stops_with_a_checkpoint(tmp_path):

@@ -28,7 +28,12 @@ DEFAULTS = {
         'name': 'dqn',
         'seed': 0,
         'episodes': 150,
-        'checkpoint_every': 10,
+        # A checkpoint costs ~20-40 ms and 1.4 MB (DQN, full replay) against ~250 ms per
+        # episode, so every episode: a hard kill loses at most the episode it interrupts.
+        'checkpoint_every': 1,
+        # A newer checkpoint deletes the one before it unless that one's episode count is a
+        # multiple of this: disk stays at one checkpoint per this many episodes.
+        'keep_checkpoint_every': 10,
         'eval_episodes': 10,
         # Greedy evaluation of the final network right after training (learner_node).
         'evaluate_after_training': False,
@@ -122,7 +127,8 @@ _CHOICES = {
 
 # Keys whose value must be a strictly positive number.
 _POSITIVE = (
-    'run.episodes', 'run.checkpoint_every', 'features.prediction_horizon',
+    'run.episodes', 'run.checkpoint_every', 'run.keep_checkpoint_every',
+    'features.prediction_horizon',
     'features.position_scale', 'features.speed_scale', 'features.omega_scale',
     'features.num_targets', 'features.sonar_count', 'features.sonar_max_range',
     'robot.wheel_radius', 'robot.wheel_separation', 'dqn.learning_rate', 'dqn.batch_size',
@@ -282,12 +288,29 @@ def validate(config, source):
         raise ConfigError(source, 'must be [x, y]', key='features.position_center')
     if any(width <= 0 for width in config['dqn']['hidden_layers']):
         raise ConfigError(source, 'layer widths must be > 0', key='dqn.hidden_layers')
+    _validate_replay(config, source)
     if config['dqn']['double_dqn'] and not config['dqn']['target_network']:
         # Double DQN picks with the online network and evaluates with the target one;
         # without a target network it silently degenerates to plain DQN.
         raise ConfigError(source, 'needs dqn.target_network: true', key='dqn.double_dqn')
     _validate_algorithm_source(config, source)
     _validate_qlearning(config['qlearning'], source)
+
+
+def _validate_replay(config, source):
+    if config['algorithm'] == 'qlearning':
+        return  # tabular: no replay memory
+    dqn = config['dqn']
+    capacity = dqn['replay_capacity']
+    # A batch larger than the memory is drawn with repeats, and a memory that never holds
+    # learning_starts transitions never starts learning: both are silent today.
+    if dqn['batch_size'] > capacity:
+        raise ConfigError(source, 'must not exceed dqn.replay_capacity (%d), got %d'
+                          % (capacity, dqn['batch_size']), key='dqn.batch_size')
+    if dqn['learning_starts'] > capacity:
+        raise ConfigError(source, 'must not exceed dqn.replay_capacity (%d): learning would '
+                          'never start, got %d' % (capacity, dqn['learning_starts']),
+                          key='dqn.learning_starts')
 
 
 def _validate_algorithm_source(config, source):

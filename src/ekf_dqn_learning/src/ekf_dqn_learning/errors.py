@@ -25,3 +25,11 @@ class CheckpointError(LearnerError):
 
 class ObservationError(LearnerError):
     """An observation lacks what the configured features need (e.g. EKF predictions)."""
+
+
+class ParamError(LearnerError):
+    """A ROS parameter of learner_node is unknown, mistyped or out of range."""
+
+    def __init__(self, name, message):
+        self.name = name
+        super().__init__('parameter %s: %s' % (name, message))

@@ -98,17 +98,47 @@ class RunDirectory:
     def final_checkpoint_path(self):
         return os.path.join(self.checkpoint_dir, 'final.pt')
 
-    def latest_checkpoint(self):
-        """Path of the checkpoint with the most completed episodes, or None."""
-        best = None
+    def checkpoints(self):
+        """{episodes done: path} of the periodic checkpoints on disk."""
+        found = {}
         for path in glob.glob(os.path.join(self.checkpoint_dir, 'checkpoint_*.pt')):
             match = _CHECKPOINT_PATTERN.search(os.path.basename(path))
-            if match and (best is None or int(match.group(1)) > best[0]):
-                best = (int(match.group(1)), path)
-        return best[1] if best else None
+            if match:
+                found[int(match.group(1))] = path
+        return found
+
+    def latest_checkpoint(self):
+        """Path of the checkpoint with the most completed episodes, or None."""
+        found = self.checkpoints()
+        return found[max(found)] if found else None
+
+    def prune_checkpoints(self, newest, keep_every):
+        """Delete the checkpoints older than `newest` whose count is no multiple of
+        `keep_every`: with a checkpoint per episode, disk grows by one per `keep_every`."""
+        for done, path in self.checkpoints().items():
+            if done < newest and done % keep_every:
+                os.remove(path)
+
+    def clear_outputs(self):
+        """Remove what an earlier run left here (overwrite): its checkpoints, summaries,
+        figures and CSVs. A bag or a launch log beside them is not the learner's and stays."""
+        names = [os.path.join(self.checkpoint_dir, name) for name in
+                 (os.listdir(self.checkpoint_dir) if os.path.isdir(self.checkpoint_dir) else [])]
+        names += [self.file(name) for name in _RUN_OUTPUTS]
+        for path in names:
+            if os.path.isfile(path):
+                os.remove(path)
+
+    def episode_rows(self):
+        """Finished episodes in episodes.csv (0 when it is missing)."""
+        if not os.path.isfile(self.episodes.path):
+            return 0
+        return len(self.episodes.read_rows())
 
 
 ENVIRONMENT_FILE = 'environment.json'
+_RUN_OUTPUTS = ('config.yaml', 'episodes.csv', 'summary.json', 'scores.png', ENVIRONMENT_FILE,
+                'eval_episodes.csv', 'eval_summary.json', 'eval_trajectory.csv')
 
 
 def read_json_file(path):

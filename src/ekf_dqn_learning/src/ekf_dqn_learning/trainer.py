@@ -28,8 +28,8 @@ TRAIN_SEED_STREAM = 0
 EVAL_SEED_STREAM = 1
 
 # Keys a resumed run may change: they decide how long and how it reports, not what it learns.
-_RESUMABLE_KEYS = ('episodes', 'checkpoint_every', 'eval_episodes', 'plot',
-                   'evaluate_after_training')
+_RESUMABLE_KEYS = ('episodes', 'checkpoint_every', 'keep_checkpoint_every', 'eval_episodes',
+                   'plot', 'evaluate_after_training')
 
 
 class _StopRequested(Exception):
@@ -133,9 +133,16 @@ class Trainer:
         return checkpoint
 
     def _start_fresh(self, overwrite):
-        if self.run.latest_checkpoint() is not None and not overwrite:
-            raise LearnerError('%s already holds a run; resume it or pass overwrite=True'
-                               % self.run.path)
+        held = self._held_episodes()
+        if held and not overwrite:
+            raise LearnerError('%s already holds a run (%s); resume it, or start it afresh '
+                               'with overwrite (navigation.launch overwrite:=true, make run '
+                               'OVERWRITE=1), or pick another run name' % (self.run.path, held))
+        if held:
+            LOG.warning('overwriting %s (%s)', self.run.path, held)
+        # Nothing of an earlier run may survive a fresh start: an old checkpoint would be
+        # resumed later as if it were this run's.
+        self.run.clear_outputs()
         self.run.create()
         self.run.write_config(self.config)
         if self.environment is not None:
@@ -147,6 +154,19 @@ class Trainer:
                  self.config['algorithm'], self.features.dim, list(self.features.names),
                  len(self.actions), self.config['run']['seed'])
         return 0
+
+    def _held_episodes(self):
+        """What a fresh start would destroy, in words ('' when nothing)."""
+        latest = self.run.latest_checkpoint()
+        rows = self.run.episode_rows()
+        parts = []
+        if rows:
+            parts.append('%d finished episodes in episodes.csv' % rows)
+        if latest is not None:
+            parts.append('checkpoint %s' % os.path.basename(latest))
+        elif os.path.isfile(self.run.final_checkpoint_path()):
+            parts.append('a final checkpoint')
+        return ', '.join(parts)
 
     def _resume(self):
         path = self.run.latest_checkpoint()
@@ -214,6 +234,9 @@ class Trainer:
     def _write_checkpoint(self, snapshot):
         path = self.run.checkpoint_path(snapshot['episodes_done'])
         save_checkpoint(path, snapshot)
+        # Only after the new file is complete: a kill in between leaves both, never none.
+        self.run.prune_checkpoints(snapshot['episodes_done'],
+                                   self.config['run']['keep_checkpoint_every'])
         return path
 
     def _finish_episode(self, record):

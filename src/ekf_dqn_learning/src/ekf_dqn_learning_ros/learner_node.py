@@ -12,9 +12,11 @@ import sys
 
 import rospy
 
+from ekf_dqn_learning import node_params
 from ekf_dqn_learning.actions import ActionSet
 from ekf_dqn_learning.config import load_config
 from ekf_dqn_learning.errors import LearnerError
+from ekf_dqn_learning.node_params import UNSET
 from ekf_dqn_learning.reward import RewardFunction
 from ekf_dqn_learning.trainer import Trainer
 from ekf_dqn_learning.world_targets import load_target_centres
@@ -22,59 +24,84 @@ from ekf_dqn_msgs.msg import EpisodeSummary
 
 from .lockstep_env import LockstepEnv, SimulatorLost
 
-DEFAULT_DATUM = {'latitude': 0.0, 'longitude': 0.0, 'altitude': 0.0}
+# The EKF node's horizon P (config/ekf.yaml prediction/horizon), relative to the learner.
+EKF_HORIZON_PARAM = 'ekf/prediction/horizon'
+
+
+def private_param(name):
+    return rospy.get_param('~' + name)
+
+
+def private_param_names():
+    """The parameters set in this node's private namespace, relative ('robot/mass')."""
+    prefix = rospy.get_name().rstrip('/') + '/'
+    return [name[len(prefix):] for name in rospy.get_param_names() if name.startswith(prefix)]
 
 
 class LearnerNode:
 
     def __init__(self):
-        self.config_path = rospy.get_param('~config')
+        params = node_params.read_params(private_param, private_param_names())
+        self.config_path = params['config']
         overrides = {'run': {}}
         for key, unset in (('seed', -1), ('episodes', 0), ('eval_episodes', -1)):
-            value = rospy.get_param('~' + key, unset)
-            if value != unset:
-                overrides['run'][key] = value
-        if rospy.has_param('~evaluate_after_training'):
-            overrides['run']['evaluate_after_training'] = \
-                rospy.get_param('~evaluate_after_training')
+            if params[key] != unset:
+                overrides['run'][key] = params[key]
+        if params['evaluate_after_training'] is not UNSET:
+            overrides['run']['evaluate_after_training'] = params['evaluate_after_training']
         self.config = load_config(self.config_path, overrides)
         # The GPS datum belongs to the world, not the learner: the launch file sets it once.
-        datum = rospy.get_param('~datum', self.config['features']['gps_datum'])
-        self.config['features']['gps_datum'] = {**DEFAULT_DATUM, **datum}
+        if params['datum'] is not UNSET:
+            self.config['features']['gps_datum'] = params['datum']
         # So is the drive: actions become twists here and wheel speeds again in the
         # simulator, with the same config/robot.yaml (the launch files load it as ~robot).
-        robot = rospy.get_param('~robot', {})
+        robot = params['robot'] if params['robot'] is not UNSET else {}
         for key in ('wheel_radius', 'wheel_separation'):
             if key in robot:
-                self.config['robot'][key] = float(robot[key])
+                self.config['robot'][key] = robot[key]
+        if 'max_wheel_speed' in robot:
+            node_params.check_actions(self.config, self.config_path, robot['max_wheel_speed'])
+        self.check_ekf_horizon()
         # And so are the targets: a state that uses them reads the world the simulator runs.
-        world_file = rospy.get_param('~world_file', '')
+        world_file = params['world_file']
         if world_file:
             self.config['features']['target_centres'] = [
                 list(c) for c in load_target_centres(world_file)]
-        self.mode = rospy.get_param('~mode', 'train')
-        if self.mode not in ('train', 'evaluate'):
-            raise LearnerError("~mode must be 'train' or 'evaluate', not %r" % self.mode)
-        self.resume = rospy.get_param('~resume', False)
-        self.overwrite = rospy.get_param('~overwrite', False)
-        self.checkpoint = rospy.get_param('~checkpoint', '') or None
+        self.mode = params['mode']
+        self.resume = params['resume']
+        self.overwrite = params['overwrite']
+        self.checkpoint = params['checkpoint'] or None
+        randomize_start = params['randomize_start']
+        if randomize_start is UNSET:
+            randomize_start = self.config['run']['randomize_start']
         self.env = LockstepEnv(
             ActionSet.from_config(self.config), self.config['features']['gps_datum'],
             RewardFunction.from_config(self.config),
             need_prediction=self.config['features']['source'] == 'ekf_prediction',
             need_sonar=self.config['features']['sonar'],
-            randomize_start=rospy.get_param('~randomize_start',
-                                            self.config['run']['randomize_start']),
-            step_timeout=rospy.get_param('~step_timeout', 5.0),
-            connect_timeout=rospy.get_param('~connect_timeout', 30.0),
-            safety=rospy.get_param('~safety', False))
+            randomize_start=randomize_start, step_timeout=params['step_timeout'],
+            connect_timeout=params['connect_timeout'], safety=params['safety'])
         self.episode_pub = rospy.Publisher('learner/episode', EpisodeSummary, queue_size=10,
                                            latch=True)
-        runs_root = os.path.abspath(rospy.get_param('~runs_root', 'runs'))
-        run_name = rospy.get_param('~run_name', '') or None
+        runs_root = os.path.abspath(params['runs_root'])
+        run_name = params['run_name'] or None
         self.trainer = Trainer(self.config, self.env, runs_root=runs_root, run_name=run_name,
                                on_episode=self.publish_episode, handle_signals=True,
                                environment=environment(world_file))
+
+    def check_ekf_horizon(self):
+        """EKF-DQN(p) needs p <= the EKF's horizon: read the EKF's own parameter (the EKF
+        node `ekf` beside the learner), so a too-long horizon stops the run before its
+        first episode. Without that parameter the first tick's prediction is checked."""
+        if self.config['features']['source'] != 'ekf_prediction':
+            return
+        name = rospy.resolve_name(EKF_HORIZON_PARAM)
+        if not rospy.has_param(name):
+            rospy.logwarn('no parameter %s: features.prediction_horizon is checked against '
+                          'the first EKF prediction instead', name)
+            return
+        node_params.check_prediction_horizon(self.config, self.config_path,
+                                             rospy.get_param(name), name)
 
     def publish_episode(self, record, metrics):
         msg = EpisodeSummary(
