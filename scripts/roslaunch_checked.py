@@ -6,9 +6,10 @@
 Plain roslaunch exits 0 when a required node exits 1; this runs it, shows its output as it
 comes (also appended to --log), and exits 0 only when the learner ended cleanly and no node
 failed, 130 when stopped by Ctrl-C / SIGTERM, 1 when a node failed (roslaunch's own code when
-roslaunch failed). A failure ends with the failed node's error lines, also written to
---explanation so a caller can repeat them last. The learner's normal end is shown as one
-plain line instead of roslaunch's red "REQUIRED process has died" banner; a failure keeps it.
+roslaunch failed). A failure ends with the failed node's error lines (written to
+--explanation instead, for a caller that prints them after its own output). The learner's
+normal end is shown as one plain line instead of roslaunch's red "REQUIRED process has
+died" banner; a failure keeps the banner.
 """
 
 import argparse
@@ -65,12 +66,15 @@ def main(argv=None):
     code = watcher.exit_code(roslaunch_code, bool(interrupted))
     lines = watcher.explanation(roslaunch_code, bool(interrupted))
     text = ''.join('roslaunch_checked: %s\n' % line for line in lines)
-    show([text] if text else [], log, stream=sys.stderr)
-    if log:
-        log.close()
     if args.explanation:
+        # The caller shows it, after what it prints itself.
         with open(args.explanation, 'w') as stream:
             stream.write(text)
+    else:
+        show([text] if text else [], None, stream=sys.stderr)
+    if log:
+        log.write(text)
+        log.close()
     return code
 
 

@@ -32,6 +32,10 @@ echo "== make reproduce in small (tests/reproduce_smoke_test.py: 4 short runs th
 /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/reproduce_smoke_test.py \
   --junitxml="$results/pytest/reproduce_smoke.xml" || status=1
 
+echo "== make run (tests/run_script_test.py: exit codes, messages, kill and resume through run.sh)"
+/usr/bin/python3 -m pytest -q -p no:cacheprovider tests/run_script_test.py \
+  --junitxml="$results/pytest/run_script.xml" || status=1
+
 echo "== summary"
 scripts/test_summary.py "$results" || status=1
 exit $status

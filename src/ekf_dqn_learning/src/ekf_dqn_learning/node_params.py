@@ -69,7 +69,8 @@ def unknown_params(names):
         if parts[0] not in PARAMS:
             unknown.append(name)
         elif PARAMS[parts[0]][0] == 'mapping':
-            if len(parts) != 2 or parts[1] not in MAPPING_KEYS[parts[0]]:
+            # A lone name is a non-mapping value: the type check reports it.
+            if len(parts) > 2 or len(parts) == 2 and parts[1] not in MAPPING_KEYS[parts[0]]:
                 unknown.append(name)
         elif len(parts) != 1:
             unknown.append(name)

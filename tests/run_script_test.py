@@ -1,0 +1,131 @@
+"""`make run` (scripts/run.sh) through the real stack: its exit code says how the run ended,
+a failed node's error is what the user sees last, a normal end reads as one, bad make
+variables are named, and a hard kill of the learner loses no finished episode.
+
+Run by scripts/run_tests.sh (pytest, needs the built workspace, no roscore: each run.sh
+starts its own master on a free port).
+"""
+
+import csv
+import os
+import signal
+import socket
+import subprocess
+import time
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+TIMEOUT = 300.0
+
+
+def free_port():
+    with socket.socket() as probe:
+        probe.bind(('', 0))
+        return probe.getsockname()[1]
+
+
+@pytest.fixture
+def env(tmp_path):
+    return dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % free_port(),
+                ROS_LOG_DIR=str(tmp_path / 'ros_log'), RUNS_ROOT=str(tmp_path / 'runs'),
+                PATH='/usr/bin:' + os.environ.get('PATH', ''))
+
+
+def start(env, **variables):
+    return subprocess.Popen(['scripts/run.sh'], cwd=ROOT, env=dict(env, **variables),
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            start_new_session=True)
+
+
+def finish(proc, timeout=TIMEOUT):
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, _ = proc.communicate()
+    return proc.returncode, out
+
+
+def run(env, **variables):
+    return finish(start(env, **variables))
+
+
+def rows(env, name):
+    path = os.path.join(env['RUNS_ROOT'], name, 'episodes.csv')
+    if not os.path.exists(path):
+        return []
+    with open(path) as stream:
+        return list(csv.DictReader(stream))
+
+
+def descendant(pid, marker):
+    """The pid of a process below `pid` whose command line holds `marker`."""
+    children = {}
+    for entry in os.listdir('/proc'):
+        if entry.isdigit():
+            try:
+                with open('/proc/%s/stat' % entry) as stream:
+                    ppid = int(stream.read().rsplit(')', 1)[1].split()[1])
+                with open('/proc/%s/cmdline' % entry) as stream:
+                    cmdline = stream.read()
+            except OSError:
+                continue
+            children.setdefault(ppid, []).append((int(entry), cmdline))
+    todo = [pid]
+    while todo:
+        for child, cmdline in children.get(todo.pop(), []):
+            if marker in cmdline:
+                return child
+            todo.append(child)
+    return None
+
+
+@pytest.mark.parametrize('variables,named', [
+    ({'EPISODES': '-1'}, 'EPISODES'), ({'SEED': '-5'}, 'SEED'), ({'RECORD': 'yes'}, 'RECORD'),
+])
+def test_a_bad_make_variable_is_named(env, variables, named):
+    code, out = run(env, **variables)
+    assert code == 2, out
+    assert out.startswith('make run: %s must be' % named), out
+    assert 'dqn.yaml' not in out
+
+
+def test_a_required_node_failing_fails_make_run_with_its_error_last(env, tmp_path):
+    world = tmp_path / 'broken_world.yaml'
+    world.write_text('room: [1, 2\n')
+    code, out = run(env, ALGO='dqn', RUN='broken', WORLD=str(world))
+    assert code == 1, out[-3000:]
+    last = out.strip().splitlines()[-3:]
+    assert 'required node simulator' in last[0] and 'exited with code 1' in last[0], last
+    assert 'broken_world.yaml' in last[-1] and '[FATAL]' in last[-1], last
+
+
+def test_a_normal_end_reads_as_one_and_a_hard_kill_loses_no_episode(env):
+    # A clean one-episode run: exit 0, no red "REQUIRED process has died" banner.
+    code, out = run(env, ALGO='dqn', RUN='one', EPISODES='1')
+    assert code == 0, out[-3000:]
+    assert 'REQUIRED process' not in out and '[learner-' in out and 'finished' in out
+    assert len(rows(env, 'one')) == 1
+    # SIGKILL of the learner after 2 episodes: make run fails, the report counts them, and
+    # the same make run resumes with every finished episode kept.
+    proc = start(env, ALGO='dqn', RUN='killed', EPISODES='4')
+    deadline = time.monotonic() + TIMEOUT
+    while len(rows(env, 'killed')) < 2 and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    learner = descendant(proc.pid, '__name:=learner')
+    assert learner is not None and proc.poll() is None, 'the run ended before the kill'
+    os.kill(learner, signal.SIGKILL)
+    code, out = finish(proc)
+    kept = rows(env, 'killed')
+    assert code == 1 and len(kept) >= 2, out[-3000:]
+    assert 'before its first episode' not in out
+    assert '%d finished episodes' % len(kept) in out, out[-3000:]
+    code, out = run(env, ALGO='dqn', RUN='killed', EPISODES='4')
+    assert code == 0, out[-3000:]
+    assert 'resuming the unfinished run' in out
+    final = rows(env, 'killed')
+    assert [int(r['episode']) for r in final] == [0, 1, 2, 3]
+    wall = ('wall_s', 'steps_per_s')
+    assert [{k: v for k, v in r.items() if k not in wall} for r in final[:len(kept)]] == \
+        [{k: v for k, v in r.items() if k not in wall} for r in kept]
