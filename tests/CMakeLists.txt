@@ -14,6 +14,7 @@ catkin_install_python(
   nodes/test_ekf_bag_mounting.py
   nodes/test_ekf_bag_datum.py
   nodes/test_learner_failure.py
+  nodes/test_learner_inputs.py
   nodes/test_learner_runs.py
   nodes/test_safety_gate.py
   nodes/test_safety_stack.py

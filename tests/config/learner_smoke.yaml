@@ -1,8 +1,8 @@
-# Three short EKF-DQN(1) episodes of the paper configuration (task paper) with a checkpoint after each: the system tests' run.
+# Three short EKF-DQN(1) episodes of the paper configuration (task paper), checkpointed at
+# the default interval: the system tests' run.
 extends: ../../config/learner/paper/ekf_dqn_p1.yaml
 run:
   name: smoke
   seed: 4
   episodes: 3
-  checkpoint_every: 1
   eval_episodes: 2

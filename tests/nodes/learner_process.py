@@ -9,11 +9,12 @@ WALL_CLOCK_COLUMNS = ('wall_s', 'steps_per_s')
 
 
 def start_learner(name, config, runs_root, run_name, resume=False, step_timeout=10.0,
-                  mode='train', safety=False):
+                  mode='train', safety=False, extra=()):
+    """`extra`: more private parameters, as '_name:=value' arguments."""
     cmd = ['rosrun', 'ekf_dqn_learning', 'learner_node', '__name:=' + name,
            '_config:=' + config, '_runs_root:=' + runs_root, '_run_name:=' + run_name,
            '_resume:=' + ('true' if resume else 'false'), '_step_timeout:=%s' % step_timeout,
-           '_mode:=' + mode, '_safety:=' + ('true' if safety else 'false')]
+           '_mode:=' + mode, '_safety:=' + ('true' if safety else 'false')] + list(extra)
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             universal_newlines=True)
 

@@ -4,8 +4,10 @@ and kill-and-resume giving the run an uninterrupted one gives."""
 import json
 import os
 import shutil
+import signal
 import sys
 import tempfile
+import time
 import unittest
 
 import rospy
@@ -80,6 +82,27 @@ class LearnerRuns(unittest.TestCase):
         code, log = finish(start_learner('learner_c2', self.config, self.root, 'c',
                                          resume=True), RUN_TIMEOUT)
         self.assertEqual(code, 0, log[-3000:])
+        self.assertEqual(without_wall_clock(read_rows(csv_path)),
+                         without_wall_clock(self.straight))
+
+    def test_5_hard_kill_keeps_every_finished_episode(self):
+        # SIGKILL: no handler runs, so only what was on disk after the last episode counts.
+        csv_path = os.path.join(self.run_folder('d'), 'episodes.csv')
+        proc = start_learner('learner_d', self.config, self.root, 'd')
+        deadline = time.monotonic() + RUN_TIMEOUT
+        while len(read_rows(csv_path)) < 1 and proc.poll() is None and \
+                time.monotonic() < deadline:
+            time.sleep(0.02)
+        self.assertIsNone(proc.poll(), 'the run ended before it could be killed')
+        proc.send_signal(signal.SIGKILL)
+        finish(proc, 30.0)
+        kept = read_rows(csv_path)
+        self.assertGreaterEqual(len(kept), 1)
+        self.assertFalse(os.path.exists(os.path.join(self.run_folder('d'), 'summary.json')))
+        code, log = finish(start_learner('learner_d2', self.config, self.root, 'd',
+                                         resume=True), RUN_TIMEOUT)
+        self.assertEqual(code, 0, log[-3000:])
+        self.assertIn('resumed', log)
         self.assertEqual(without_wall_clock(read_rows(csv_path)),
                          without_wall_clock(self.straight))
 

@@ -283,3 +283,18 @@ def test_greedy_policy_replays_the_evaluation_actions(tmp_path):
             break
     with pytest.raises(CheckpointError):
         GreedyPolicy.from_checkpoint(str(tmp_path / 'missing.pt'))
+
+
+def test_an_episode_row_is_written_only_once_its_checkpoint_is_on_disk(tmp_path):
+    config = default_checkpoints_config()
+    trainer = Trainer(config, PointRobotWorld(), runs_root=str(tmp_path), run_name='r',
+                      handle_signals=False)
+    covered = []
+    append = trainer.run.episodes.append
+
+    def checked_append(record):
+        covered.append(os.path.isfile(trainer.run.checkpoint_path(record.episode + 1)))
+        append(record)
+    trainer.run.episodes.append = checked_append
+    trainer.train()
+    assert covered == [True] * config['run']['episodes']

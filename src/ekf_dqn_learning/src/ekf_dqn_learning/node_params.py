@@ -185,6 +185,6 @@ def check_prediction_horizon(config, source, ekf_horizon, ekf_param):
         raise ParamError(ekf_param, 'expected an integer, got %r' % (ekf_horizon,))
     horizon = config['features']['prediction_horizon']
     if horizon > ekf_horizon:
-        raise ConfigError(source, '%d, but the EKF predicts only %d steps ahead (%s); raise '
-                          'it or lower this' % (horizon, ekf_horizon, ekf_param),
+        raise ConfigError(source, 'is %d but the EKF predicts only %d ticks ahead (%s); lower '
+                          'it or raise the EKF\'s' % (horizon, ekf_horizon, ekf_param),
                           key='features.prediction_horizon')

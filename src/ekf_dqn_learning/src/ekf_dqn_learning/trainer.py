@@ -96,10 +96,13 @@ class Trainer:
         try:
             for episode in range(start, total):
                 record = self._run_episode(episode, learn=True)
-                self._finish_episode(record)
+                self.metrics.add(record)
                 snapshot = self._snapshot()
-                if len(self.metrics) % every == 0 and len(self.metrics) < total:
+                # Checkpoint before the CSV row: a row on disk is always in a checkpoint
+                # too (with checkpoint_every 1), so a hard kill never strands one.
+                if len(self.metrics) % every == 0 or len(self.metrics) == total:
                     last_checkpoint = self._write_checkpoint(snapshot)
+                self._finish_episode(record)
         except (KeyboardInterrupt, _StopRequested):
             interrupted = True
         except Exception:
@@ -112,7 +115,8 @@ class Trainer:
         if interrupted:
             last_checkpoint = self._stop_early(snapshot, 'interrupted')
             return TrainResult('interrupted', self.metrics, last_checkpoint)
-        last_checkpoint = self._write_checkpoint(snapshot)
+        if last_checkpoint != self.run.checkpoint_path(snapshot['episodes_done']):
+            last_checkpoint = self._write_checkpoint(snapshot)
         save_checkpoint(self.run.final_checkpoint_path(), snapshot)
         self._write_summary('completed')
         self._plot()
@@ -121,10 +125,10 @@ class Trainer:
     def _stop_early(self, snapshot, status):
         """Checkpoint of the last finished episode, for a run that stops before its end."""
         self.agent.abort_episode()
-        # A stop between an episode's CSV row and its snapshot leaves one record more than
-        # the checkpoint; resume replays that episode, so report the checkpoint.
+        # A stop between an episode's end and its snapshot leaves one record more than the
+        # snapshot; resume replays that episode, so report the snapshot.
         self.metrics = RunMetrics(self.metrics.records[:snapshot['episodes_done']])
-        # The CSV may hold that extra row, or a row torn by the interrupt itself.
+        # The CSV may lack the snapshot's last row, or hold a row torn by the interrupt.
         self.run.episodes.rewrite(self.metrics.records)
         checkpoint = self._write_checkpoint(snapshot)
         LOG.warning('%s after %d episodes; checkpoint %s (resume continues from episode %d)',
@@ -240,7 +244,6 @@ class Trainer:
         return path
 
     def _finish_episode(self, record):
-        self.metrics.add(record)
         self.run.episodes.append(record)
         successes = sum(r.success for r in self.metrics.records)
         LOG.info('episode %d/%d return %.3f ma20 %.3f success %d/%d (%.1f%%) eps %.3f '
