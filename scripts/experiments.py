@@ -28,6 +28,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402
 from ekf_dqn_learning.experiments import (DONE, TODO_EVALUATE, TODO_RESUME, Progress,  # noqa: E402
                                           format_duration, job_todo, load_spec, read_json)
+from ekf_dqn_learning.launch_outcome import explain_log  # noqa: E402
 
 FIRST_PORT = 11411
 
@@ -146,6 +147,13 @@ def tail(path, lines=15):
         return ''
 
 
+def failure(path):
+    """Why a run failed: the failed node's error lines from its launch log (its last lines
+    are roslaunch shutting the other nodes down), else the log's last lines."""
+    lines = explain_log(path)
+    return '\n'.join('    ' + line for line in lines) + '\n' if lines else tail(path)
+
+
 def describe(job):
     train = read_json(os.path.join(job.run_dir, 'summary.json')) or {}
     greedy = read_json(os.path.join(job.run_dir, 'eval_summary.json')) or {}
@@ -194,9 +202,9 @@ def run_sweep(spec, jobs, workers, first_port=FIRST_PORT):
                         progress.line()), flush=True)
                 else:
                     failed.append(slot.job)
-                    print('  FAILED %s (exit %s, still to %s); last lines of %s:\n%s'
+                    print('  FAILED %s (exit %s, still to %s); %s:\n%s'
                           % (slot.job.name, code_of_run, left, slot.log_path,
-                             tail(slot.log_path)), flush=True)
+                             failure(slot.log_path)), flush=True)
     except KeyboardInterrupt:
         print('interrupted: stopping %d runs (each keeps its checkpoint; rerun to resume)'
               % len(running), flush=True)

@@ -79,6 +79,11 @@ def test_explain_log_reads_a_saved_log(tmp_path):
         'simulator-2', 'process has died [pid 1, exit code 1, cmd s].')))
     assert explain_log(str(path))[0] == 'required node simulator-2 exited with code 1'
     assert explain_log(str(tmp_path / 'none.log')) == []
+    # A log of several attempts (a resumed sweep run): only the last one is explained.
+    with open(str(path), 'a') as stream:
+        stream.write('... logging to /root/.ros/log/y/roslaunch-vm-1.log\n')
+        stream.write(''.join(banner('ekf-3', 'process has died [pid 2, exit code 1, cmd e].')))
+    assert explain_log(str(path))[0] == 'required node ekf-3 exited with code 1'
 
 
 def load_run_report():

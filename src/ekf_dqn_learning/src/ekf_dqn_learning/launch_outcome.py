@@ -24,6 +24,7 @@ DIED = re.compile(r'process has died \[pid \d+, exit code (-?\d+)')
 NOT_REQUIRED = re.compile(r'^\[([^\]]+)\] process has (died|finished cleanly)')
 ERROR = re.compile(r'\[(ERROR|FATAL)\]')
 TRACEBACK = 'Traceback (most recent call last):'
+LAUNCH_START = '... logging to '  # roslaunch's first line
 
 OK, FAILED, INTERRUPTED = 0, 1, 130
 ERROR_LINES = 8  # a node's fatal message plus the few errors before it
@@ -47,6 +48,9 @@ class LaunchWatcher:
 
     def __init__(self, main_node='learner'):
         self.main_node = main_node
+        self._reset()
+
+    def _reset(self):
         self.required = None       # (name, exit code) of the first required node that died
         self.other_failures = []   # (name, exit code) of other nodes that died with code != 0
         self.errors = []           # error lines before the first required death
@@ -61,6 +65,9 @@ class LaunchWatcher:
             if text.startswith('=' * 20) or len(self._banner) > 6:
                 return self._close_banner()
             return []
+        if text.startswith(LAUNCH_START):
+            # A log appended to by several attempts: only the last one counts.
+            self._reset()
         match = REQUIRED.search(text)
         if match:
             self._banner = [line]
