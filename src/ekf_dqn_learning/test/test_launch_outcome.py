@@ -71,6 +71,8 @@ def test_killed_learner_interrupted_learner_and_other_failures():
     assert watch([])[0].exit_code() == 1  # no required node ended it: nothing says it worked
     assert watch([])[0].exit_code(interrupted=True) == 130
     assert watch(banner('learner-4', CLEAN))[0].exit_code(roslaunch_code=2) == 2
+    bad_arg, _ = watch(["RLException: unused args [tsk] for include of [navigation.launch]\n"])
+    assert bad_arg.explanation(roslaunch_code=1)[-1].startswith('  RLException: unused args')
 
 
 def test_explain_log_reads_a_saved_log(tmp_path):

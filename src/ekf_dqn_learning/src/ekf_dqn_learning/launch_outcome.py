@@ -22,7 +22,8 @@ ANSI = re.compile(r'\x1b\[[0-9;]*m')
 REQUIRED = re.compile(r'REQUIRED process \[([^\]]+)\] has died!')
 DIED = re.compile(r'process has died \[pid \d+, exit code (-?\d+)')
 NOT_REQUIRED = re.compile(r'^\[([^\]]+)\] process has (died|finished cleanly)')
-ERROR = re.compile(r'\[(ERROR|FATAL)\]')
+# rosconsole / rospy messages, and roslaunch's own errors (a bad launch argument).
+ERROR = re.compile(r'\[(ERROR|FATAL)\]|^(RLException|ERROR):')
 TRACEBACK = 'Traceback (most recent call last):'
 LAUNCH_START = '... logging to '  # roslaunch's first line
 
