@@ -23,6 +23,7 @@ sys.path.insert(0, os.path.join(ROOT, 'scripts'))
 from experiments import claim_port  # noqa: E402
 
 from ekf_dqn_learning import safety_report  # noqa: E402
+from ekf_dqn_learning.launch_outcome import explain_log  # noqa: E402
 
 WORLD = os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')
 
@@ -81,7 +82,8 @@ def main():
                                'evaluate:=false', 'resume:=%s' % str(resume).lower()],
                       args.first_port)
         if wait_all([proc], ['policy']) or not os.path.isfile(final):
-            sys.exit('safety_scenario: training failed, see %s/launch.log' % policy)
+            sys.exit('safety_scenario: training failed (%s/launch.log): %s' % (policy, ' | '.join(
+                explain_log(os.path.join(policy, 'launch.log'))[-2:]) or 'see the log'))
 
     runs = {c: os.path.join(args.runs_root, c) for c in safety_report.CONDITIONS}
     todo = [c for c in safety_report.CONDITIONS if not complete_eval(runs[c], args.eval_episodes)]
@@ -93,9 +95,15 @@ def main():
             'mode:=evaluate', 'checkpoint:=%s' % final, 'seed:=%d' % args.seed,
             'eval_episodes:=%d' % args.eval_episodes, 'world:=%s' % WORLD,
             'safety:=%s' % str(c == 'safety_on').lower()], args.first_port))
-    failed = wait_all(procs, todo)
+    # roslaunch exits 0 when the learner fails: the run folders say whether it worked.
+    exited_badly = wait_all(procs, todo)
+    failed = [c for c in todo
+              if c in exited_badly or not complete_eval(runs[c], args.eval_episodes)]
     if failed:
-        sys.exit('safety_scenario: %s failed, see their launch.log' % ', '.join(failed))
+        sys.exit('safety_scenario: %s failed:\n%s' % (', '.join(failed), '\n'.join(
+            '%s (%s/launch.log): %s' % (c, runs[c], ' | '.join(
+                explain_log(os.path.join(runs[c], 'launch.log'))[-2:]) or 'see the log')
+            for c in failed)))
 
     metrics = {c: safety_report.condition_metrics(
         safety_report.read_episodes(os.path.join(runs[c], 'eval_episodes.csv')))
