@@ -109,7 +109,7 @@ def test_a_normal_end_reads_as_one_and_a_hard_kill_loses_no_episode(env):
     assert len(rows(env, 'one')) == 1
     # SIGKILL of the learner after 2 episodes: make run fails, the report counts them, and
     # the same make run resumes with every finished episode kept.
-    proc = start(env, ALGO='dqn', RUN='killed', EPISODES='4')
+    proc = start(env, ALGO='dqn', RUN='killed', EPISODES='6')
     deadline = time.monotonic() + TIMEOUT
     while len(rows(env, 'killed')) < 2 and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)
@@ -121,11 +121,11 @@ def test_a_normal_end_reads_as_one_and_a_hard_kill_loses_no_episode(env):
     assert code == 1 and len(kept) >= 2, out[-3000:]
     assert 'before its first episode' not in out
     assert '%d finished episodes' % len(kept) in out, out[-3000:]
-    code, out = run(env, ALGO='dqn', RUN='killed', EPISODES='4')
+    code, out = run(env, ALGO='dqn', RUN='killed', EPISODES='6')
     assert code == 0, out[-3000:]
     assert 'resuming the unfinished run' in out
     final = rows(env, 'killed')
-    assert [int(r['episode']) for r in final] == [0, 1, 2, 3]
+    assert [int(r['episode']) for r in final] == list(range(6))
     wall = ('wall_s', 'steps_per_s')
     assert [{k: v for k, v in r.items() if k not in wall} for r in final[:len(kept)]] == \
         [{k: v for k, v in r.items() if k not in wall} for r in kept]
