@@ -25,6 +25,7 @@ from experiments import claim_port  # noqa: E402
 from person_hits import breakdown, table  # noqa: E402
 
 from ekf_dqn_learning import safety_report  # noqa: E402
+from ekf_dqn_learning.launch_outcome import explain_log  # noqa: E402
 
 WORLD = os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')
 # How the world's walkers treat a robot in their way (sim.yaml people_yield).
@@ -94,7 +95,8 @@ def main():
                                'evaluate:=false', 'resume:=%s' % str(resume).lower()],
                       args.first_port)
         if wait_all([proc], ['policy']) or not os.path.isfile(final):
-            sys.exit('safety_scenario: training failed, see %s/launch.log' % policy)
+            sys.exit('safety_scenario: training failed (%s/launch.log): %s' % (policy, ' | '.join(
+                explain_log(os.path.join(policy, 'launch.log'))[-2:]) or 'see the log'))
 
     eval_seed = args.seed if args.eval_seed is None else args.eval_seed
     extra = [] if args.clear_frames is None else ['safety_clear_frames:=%d' % args.clear_frames]
@@ -113,9 +115,15 @@ def main():
                 'eval_episodes:=%d' % args.eval_episodes, 'world:=%s' % WORLD,
                 'people_yield:=%s' % yield_arg,
                 'safety:=%s' % str(c == 'safety_on').lower()] + extra, args.first_port))
-        failed = wait_all(procs, todo)
+        # roslaunch exits 0 when the learner fails: the run folders say whether it worked.
+        exited_badly = wait_all(procs, todo)
+        failed = [c for c in todo
+                  if c in exited_badly or not complete_eval(runs[c], args.eval_episodes)]
         if failed:
-            sys.exit('safety_scenario: %s failed, see their launch.log' % ', '.join(failed))
+            sys.exit('safety_scenario: %s failed:\n%s' % (', '.join(failed), '\n'.join(
+                '%s (%s/launch.log): %s' % (c, runs[c], ' | '.join(
+                    explain_log(os.path.join(runs[c], 'launch.log'))[-2:]) or 'see the log')
+                for c in failed)))
         metrics = {c: safety_report.condition_metrics(
             safety_report.read_episodes(os.path.join(runs[c], 'eval_episodes.csv')),
             safety_report.read_episodes(os.path.join(runs[c], 'eval_trajectory.csv')))

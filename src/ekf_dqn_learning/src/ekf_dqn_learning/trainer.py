@@ -28,8 +28,8 @@ TRAIN_SEED_STREAM = 0
 EVAL_SEED_STREAM = 1
 
 # Keys a resumed run may change: they decide how long and how it reports, not what it learns.
-_RESUMABLE_KEYS = ('episodes', 'checkpoint_every', 'eval_episodes', 'plot',
-                   'evaluate_after_training')
+_RESUMABLE_KEYS = ('episodes', 'checkpoint_every', 'keep_checkpoint_every', 'eval_episodes',
+                   'plot', 'evaluate_after_training')
 
 
 class _StopRequested(Exception):
@@ -96,10 +96,13 @@ class Trainer:
         try:
             for episode in range(start, total):
                 record = self._run_episode(episode, learn=True)
-                self._finish_episode(record)
+                self.metrics.add(record)
                 snapshot = self._snapshot()
-                if len(self.metrics) % every == 0 and len(self.metrics) < total:
+                # Checkpoint before the CSV row: a row on disk is always in a checkpoint
+                # too (with checkpoint_every 1), so a hard kill never strands one.
+                if len(self.metrics) % every == 0 or len(self.metrics) == total:
                     last_checkpoint = self._write_checkpoint(snapshot)
+                self._finish_episode(record)
         except (KeyboardInterrupt, _StopRequested):
             interrupted = True
         except Exception:
@@ -112,7 +115,8 @@ class Trainer:
         if interrupted:
             last_checkpoint = self._stop_early(snapshot, 'interrupted')
             return TrainResult('interrupted', self.metrics, last_checkpoint)
-        last_checkpoint = self._write_checkpoint(snapshot)
+        if last_checkpoint != self.run.checkpoint_path(snapshot['episodes_done']):
+            last_checkpoint = self._write_checkpoint(snapshot)
         save_checkpoint(self.run.final_checkpoint_path(), snapshot)
         self._write_summary('completed')
         self._plot()
@@ -121,10 +125,10 @@ class Trainer:
     def _stop_early(self, snapshot, status):
         """Checkpoint of the last finished episode, for a run that stops before its end."""
         self.agent.abort_episode()
-        # A stop between an episode's CSV row and its snapshot leaves one record more than
-        # the checkpoint; resume replays that episode, so report the checkpoint.
+        # A stop between an episode's end and its snapshot leaves one record more than the
+        # snapshot; resume replays that episode, so report the snapshot.
         self.metrics = RunMetrics(self.metrics.records[:snapshot['episodes_done']])
-        # The CSV may hold that extra row, or a row torn by the interrupt itself.
+        # The CSV may lack the snapshot's last row, or hold a row torn by the interrupt.
         self.run.episodes.rewrite(self.metrics.records)
         checkpoint = self._write_checkpoint(snapshot)
         LOG.warning('%s after %d episodes; checkpoint %s (resume continues from episode %d)',
@@ -133,9 +137,16 @@ class Trainer:
         return checkpoint
 
     def _start_fresh(self, overwrite):
-        if self.run.latest_checkpoint() is not None and not overwrite:
-            raise LearnerError('%s already holds a run; resume it or pass overwrite=True'
-                               % self.run.path)
+        held = self._held_episodes()
+        if held and not overwrite:
+            raise LearnerError('%s already holds a run (%s); resume it, or start it afresh '
+                               'with overwrite (navigation.launch overwrite:=true, make run '
+                               'OVERWRITE=1), or pick another run name' % (self.run.path, held))
+        if held:
+            LOG.warning('overwriting %s (%s)', self.run.path, held)
+        # Nothing of an earlier run may survive a fresh start: an old checkpoint would be
+        # resumed later as if it were this run's.
+        self.run.clear_outputs()
         self.run.create()
         self.run.write_config(self.config)
         if self.environment is not None:
@@ -147,6 +158,19 @@ class Trainer:
                  self.config['algorithm'], self.features.dim, list(self.features.names),
                  len(self.actions), self.config['run']['seed'])
         return 0
+
+    def _held_episodes(self):
+        """What a fresh start would destroy, in words ('' when nothing)."""
+        latest = self.run.latest_checkpoint()
+        rows = self.run.episode_rows()
+        parts = []
+        if rows:
+            parts.append('%d finished episodes in episodes.csv' % rows)
+        if latest is not None:
+            parts.append('checkpoint %s' % os.path.basename(latest))
+        elif os.path.isfile(self.run.final_checkpoint_path()):
+            parts.append('a final checkpoint')
+        return ', '.join(parts)
 
     def _resume(self):
         path = self.run.latest_checkpoint()
@@ -214,10 +238,12 @@ class Trainer:
     def _write_checkpoint(self, snapshot):
         path = self.run.checkpoint_path(snapshot['episodes_done'])
         save_checkpoint(path, snapshot)
+        # Only after the new file is complete: a kill in between leaves both, never none.
+        self.run.prune_checkpoints(snapshot['episodes_done'],
+                                   self.config['run']['keep_checkpoint_every'])
         return path
 
     def _finish_episode(self, record):
-        self.metrics.add(record)
         self.run.episodes.append(record)
         successes = sum(r.success for r in self.metrics.records)
         LOG.info('episode %d/%d return %.3f ma20 %.3f success %d/%d (%.1f%%) eps %.3f '
