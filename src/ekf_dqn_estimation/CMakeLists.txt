@@ -7,6 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(catkin REQUIRED COMPONENTS
   diagnostic_msgs
+  ekf_dqn_common
   ekf_dqn_msgs
   geometry_msgs
   nav_msgs
@@ -44,6 +45,8 @@ add_executable(ekf_node
   src/node/datum_publisher.cpp
   src/node/ekf_node.cpp
   src/node/ekf_node_diagnostics.cpp
+  src/node/ekf_node_params.cpp
+  src/node/ekf_node_ticks.cpp
   src/node/main.cpp
   src/node/node_params.cpp
   src/node/ros_conversions.cpp
@@ -74,16 +77,22 @@ catkin_install_python(PROGRAMS bench/node_throughput.py test/ekf_node_event_clie
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(yaml-cpp REQUIRED)
   catkin_add_gtest(test_ekf_core
     test/test_ekf_core.cpp
     test/test_geo_datum.cpp
     test/test_lockstep_assembler.cpp
+    test/test_lockstep_fixture.cpp
     test/test_motion_model.cpp
     test/test_real_robot_inputs.cpp
     test/test_trajectories.cpp
   )
   # catkin_add_gtest links gtest without a main; googletest's own main is enough.
-  target_link_libraries(test_ekf_core ekf_core GTest::gtest_main)
+  target_link_libraries(test_ekf_core ekf_core yaml-cpp GTest::gtest_main)
+  # The arrival table both tick assemblers (this one and the learner's) are tested against.
+  get_filename_component(_pkg_real "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  target_compile_definitions(test_ekf_core PRIVATE
+    LOCKSTEP_ARRIVALS="${_pkg_real}/../../tests/fixtures/lockstep_arrivals.yaml")
   add_rostest(test/ekf_node_event.test DEPENDENCIES ekf_node)
   add_rostest(test/ekf_node_lockstep.test DEPENDENCIES ekf_node)
   add_rostest(test/ekf_node_params.test DEPENDENCIES ekf_node)

@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <depend>roscpp</depend>
+  <depend>ekf_dqn_common</depend>
   <depend>ekf_dqn_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
@@ -23,6 +24,7 @@
   <exec_depend>rosgraph_msgs</exec_depend>
 
   <test_depend>rosunit</test_depend>
+  <test_depend>yaml-cpp</test_depend>
   <test_depend>tf2_msgs</test_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
+  ekf_dqn_common
   ekf_dqn_msgs
   ekf_dqn_sim
   geometry_msgs
@@ -61,7 +62,6 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 add_executable(safety_node
   src/node/main.cpp
   src/node/safety_ros.cpp
-  src/node/strict_params.cpp
 )
 add_dependencies(safety_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(safety_node safety_core ${catkin_LIBRARIES})

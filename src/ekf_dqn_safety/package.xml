@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <depend>roscpp</depend>
+  <depend>ekf_dqn_common</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>ekf_dqn_msgs</depend>

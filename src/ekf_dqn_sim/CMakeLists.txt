@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
+  ekf_dqn_common
   ekf_dqn_msgs
   geometry_msgs
   nav_msgs
@@ -22,7 +23,7 @@ find_package(mrpt-topography REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES sim_core
-  CATKIN_DEPENDS ekf_dqn_msgs geometry_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
+  CATKIN_DEPENDS ekf_dqn_common ekf_dqn_msgs geometry_msgs nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
     tf2_ros
 )
 
@@ -33,6 +34,7 @@ add_library(sim_core
   src/core/mission.cpp
   src/core/people.cpp
   src/core/physics_world.cpp
+  src/core/reachability.cpp
   src/core/sensors.cpp
   src/core/simulator.cpp
   src/core/validate.cpp
@@ -44,6 +46,8 @@ target_link_libraries(sim_core PRIVATE ${BULLET_LIBRARIES} mrpt::topography PUBL
 
 add_executable(sim_bench src/tools/sim_bench.cpp)
 target_link_libraries(sim_bench sim_core)
+add_executable(check_world src/tools/check_world.cpp)
+target_link_libraries(check_world sim_core)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
@@ -64,7 +68,7 @@ target_link_libraries(sim_bench_echo ${catkin_LIBRARIES})
 add_executable(sim_bench_ping_pong bench/ping_pong.cpp)
 target_link_libraries(sim_bench_ping_pong ${catkin_LIBRARIES})
 
-install(TARGETS sim_bench sim_bench_echo sim_bench_ping_pong sim_core simulator_node
+install(TARGETS check_world sim_bench sim_bench_echo sim_bench_ping_pong sim_core simulator_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

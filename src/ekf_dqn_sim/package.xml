@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
 
   <depend>roscpp</depend>
+  <depend>ekf_dqn_common</depend>
   <depend>rosgraph_msgs</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>

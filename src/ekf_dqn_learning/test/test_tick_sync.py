@@ -1,16 +1,23 @@
 """The lockstep tick assembler: complete ticks only, in stamp order, any arrival order."""
 import itertools
+import os
 import threading
+
+import yaml
 
 from ekf_dqn_learning.tick_sync import STATUS_TOPIC, SharedTickAssembler, TickAssembler
 
 MANIFEST = ('gps/fix', 'imu/data', 'wheel_odom')
 
 
-def feed(assembler, stamp, topics, manifest=MANIFEST):
+ARRIVALS = os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', '..', 'tests',
+                        'fixtures', 'lockstep_arrivals.yaml')
+
+
+def feed(assembler, stamp, topics, manifest=MANIFEST, tick=1):
     for topic in topics:
         if topic == STATUS_TOPIC:
-            assembler.add_status(stamp, 'status@%d' % stamp, manifest)
+            assembler.add_status(stamp, 'status@%d' % stamp, manifest, tick)
         else:
             assembler.add(topic, stamp, '%s@%d' % (topic, stamp))
 
@@ -93,3 +100,25 @@ def test_wait_take_times_out_or_gives_up_and_says_what_is_missing():
     assert asm.wait_take(None, timeout=60.0, give_up=lambda: True) is None
     assert asm.missing_after(None) == {'ekf/prediction'}
     assert asm.missing_after(10) == {STATUS_TOPIC}
+
+
+def test_the_shared_arrival_table():
+    """The table the EKF's assembler is tested against too (one tick rule, two languages)."""
+    with open(ARRIVALS) as stream:
+        table = yaml.safe_load(stream)
+    cases = [c for c in table['cases'] if c.get('only', 'learner') == 'learner']
+    assert len(cases) > 5
+    topics = ['initialpose', 'gps/fix', 'imu/data', 'wheel_odom']
+    for case in cases:
+        asm = TickAssembler(topics)
+        for i, event in enumerate(case['events']):
+            if 'status' in event:
+                asm.add_status(event['status'], event, event['sensors'], event['tick'])
+            elif 'topic' in event:
+                asm.add(event['topic'], event['stamp'], event)
+            released = []
+            tick = asm.take()
+            while tick is not None:
+                released.append(tick.stamp_ns)
+                tick = asm.take()
+            assert released == event.get('expect', []), (case['name'], i)

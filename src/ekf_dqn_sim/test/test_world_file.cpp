@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "ekf_dqn_sim/reachability.h"
 #include "ekf_dqn_sim/world_config.h"
 #include "test_helpers.h"
 
@@ -12,6 +13,9 @@ const char* kValid = R"(
 name: mini
 walls:
   - {name: w1, center: [0, -3], size: [10, 0.2, 1]}
+  - {name: w2, center: [0, 3], size: [10, 0.2, 1]}
+  - {name: w3, center: [-5, 0], size: [0.2, 6, 1]}
+  - {name: w4, center: [5, 0], size: [0.2, 6, 1]}
 targets:
   - {name: green, center: [2, 0], radius: 0.35, color: [0, 200, 0]}
 start: {x: 0, y: 0, theta: 0}
@@ -88,5 +92,61 @@ TEST(WorldFile, MissingFileNamesThePath) {
     FAIL();
   } catch (const WorldFileError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/world.yaml"), std::string::npos);
+  }
+}
+
+TEST(WorldFile, DuplicateKey) {
+  // yaml-cpp would keep one of the two silently.
+  expectError(std::string(kValid) +
+                  "obstacles:\n  - name: crate\n    center: [1, 1]\n    center: [-1, 1]\n"
+                  "    size: [0.5, 0.5, 0.5]\n",
+              "obstacles[0].center': duplicate key");
+  expectError(std::string(kValid) + "name: other\n", "'name': duplicate key");
+}
+
+TEST(WorldFile, StartOutsideTheRoom) {
+  expectError(replace(kValid, "{x: 0, y: 0, theta: 0}", "{x: 7, y: 0, theta: 0}"),
+              "'start': outside the room");
+  // A gap in the walls: the robot could drive out of the world.
+  expectError(replace(kValid, "center: [5, 0], size: [0.2, 6, 1]", "center: [5, 2], size: [0.2, 2, 1]"),
+              "'start': not inside a room");
+}
+
+TEST(WorldFile, TargetOutsideTheRoomOrUnreachable) {
+  expectError(replace(kValid, "center: [2, 0]", "center: [7, 0]"), "targets[0].center");
+  // A divider wall across the room between the start and the target.
+  expectError(std::string(kValid) +
+                  "obstacles:\n  - {name: divider, center: [1, 0], size: [0.2, 6, 1]}\n",
+              "targets[0].center': target 'green' is outside the room or unreachable");
+  // A gap of 0.3 m is narrower than the robot (0.381 m): still unreachable.
+  expectError(std::string(kValid) +
+                  "obstacles:\n  - {name: d1, center: [1, -1.6], size: [0.2, 2.8, 1]}\n"
+                  "  - {name: d2, center: [1, 1.55], size: [0.2, 2.8, 1]}\n",
+              "targets[0].center");
+  // 1.1 m is wide enough.
+  EXPECT_NO_THROW(loadWorldString(
+      std::string(kValid) + "obstacles:\n  - {name: d1, center: [1, -1.75], size: [0.2, 2.5, 1]}\n"
+                            "  - {name: d2, center: [1, 1.85], size: [0.2, 2.5, 1]}\n",
+      "gap.yaml"));
+}
+
+TEST(WorldFile, AbsurdSizesAndCoordinates) {
+  expectError(std::string(kValid) +
+                  "obstacles:\n  - {name: huge, center: [1, 1], size: [1e300, 0.5, 0.5]}\n",
+              "obstacles[0].size[0]': must be <= 100 m");
+  expectError(replace(kValid, "center: [2, 0]", "center: [2e6, 0]"), "targets[0].center[0]");
+  expectError(replace(kValid, "radius: 0.35", "radius: 1e300"), "targets[0].radius");
+  expectError(replace(kValid, "{x: 0, y: 0, theta: 0}", "{x: 0, y: -1e200, theta: 0}"), "start.y");
+}
+
+TEST(Reachability, ShippedWorldsAreDrivableToEveryTarget) {
+  for (const char* file : {"track.yaml", "track_people.yaml"}) {
+    const WorldConfig w = loadWorldFile(test::worldsDir() + "/" + file);
+    const Reachability r = reachability(w, 0.19);
+    EXPECT_TRUE(r.start_free && r.enclosed) << file;
+    for (size_t i = 0; i < w.targets.size(); ++i) EXPECT_TRUE(r.target_reachable[i]) << file << i;
+    // The room is 9 x 8.5 m: most of it is drivable, none of the outside.
+    EXPECT_GT(r.cells_reached * 0.05 * 0.05, 40.0) << file;
+    EXPECT_LT(r.cells_reached * 0.05 * 0.05, 9.0 * 8.5) << file;
   }
 }

@@ -3,19 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <type_traits>
-#include <variant>
 #include <vector>
-
-#include "node_params.h"
 
 namespace ekf_dqn_estimation {
 
 namespace {
 
 constexpr double kWarningPeriod = 5.0;  // wall s between warnings of one input
-
-constexpr const char* kBadQuaternion = "orientation is not a finite unit quaternion";
 
 }  // namespace
 
@@ -34,9 +28,8 @@ EkfNode::EkfNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   subscribe();
   // Diagnostics and stall warnings run on wall time: they never feed back into the
   // estimate, and in lockstep sim time stands still while the node waits.
-  const double diag_period = positive(pnh_, "diagnostics_period", 1.0);
   diagnostics_timer_ =
-      nh_.createWallTimer(ros::WallDuration(diag_period), &EkfNode::onDiagnosticsTimer, this);
+      nh_.createWallTimer(ros::WallDuration(diag_period_), &EkfNode::onDiagnosticsTimer, this);
   if (mode_ == Mode::kEvent && publish_rate_ > 0.0) {
     publish_timer_ =
         nh_.createTimer(ros::Duration(1.0 / publish_rate_), &EkfNode::onPublishTimer, this);
@@ -46,110 +39,6 @@ EkfNode::EkfNode(ros::NodeHandle nh, ros::NodeHandle pnh)
                                        &EkfNode::onFlushTimer, this);
   }
   last_progress_wall_ = last_event_wall_ = ros::WallTime::now();
-}
-
-void EkfNode::loadParameters() {
-  // Every value is checked here: a bad one throws std::invalid_argument naming the
-  // resolved parameter, and main() exits non-zero with it.
-  const std::string mode = param(pnh_, "mode", "lockstep");
-  if (mode != "lockstep" && mode != "event") {
-    badParameter(pnh_, "mode", "'lockstep' or 'event', got '" + mode + "'");
-  }
-  mode_ = mode == "event" ? Mode::kEvent : Mode::kLockstep;
-  map_frame_ = param(pnh_, "map_frame", "map");
-  odom_frame_ = param(pnh_, "odom_frame", "odom");
-  base_frame_ = param(pnh_, "base_frame", "base_link");
-  publish_tf_ = param(pnh_, "publish_tf", true);
-  horizon_ = atLeast(pnh_, "prediction/horizon", 2, 1);
-  period_ = positive(pnh_, "prediction/period", 0.1);
-  publish_rate_ = nonNegative(pnh_, "event/publish_rate", 0.0);
-  reorder_window_ = nonNegative(pnh_, "event/reorder_window", 0.05);
-  flush_timeout_ = nonNegative(pnh_, "event/flush_timeout", reorder_window_);
-  reorder_ = ReorderBuffer(secondsToStamp(reorder_window_));
-  stall_warning_ = positive(pnh_, "lockstep/stall_warning", 5.0);
-  queue_size_ = atLeast(pnh_, "queue_size", 1000, 1);
-
-  datum_ = DatumPublisher(nh_, mapDatum(pnh_, "datum"), name_, map_frame_);
-  time_guard_ = TimeGuard(nonNegative(pnh_, "time/future_tolerance", 1.0),
-                          nonNegative(pnh_, "time/jump_back_tolerance", 0.5));
-  limits_.max_wheel_speed = nonNegative(pnh_, "robot/max_wheel_speed", 0.0);
-  if (limits_.known()) {
-    limits_.wheel_radius = positive(pnh_, "robot/wheel_radius", 0.0);
-    limits_.wheel_separation = positive(pnh_, "robot/wheel_separation", 0.0);
-  }
-
-  EkfConfig c;
-  ProcessNoise& q = c.process_noise;
-  q.x = nonNegative(pnh_, "process_noise/x", q.x);
-  q.y = nonNegative(pnh_, "process_noise/y", q.y);
-  q.yaw = nonNegative(pnh_, "process_noise/yaw", q.yaw);
-  q.v = nonNegative(pnh_, "process_noise/v", q.v);
-  q.omega = nonNegative(pnh_, "process_noise/omega", q.omega);
-  q.v_without_command = nonNegative(pnh_, "process_noise/v_without_command", q.v_without_command);
-  q.omega_without_command =
-      nonNegative(pnh_, "process_noise/omega_without_command", q.omega_without_command);
-  c.command.use = commandUse(pnh_, "command/enabled");
-  if (mode_ == Mode::kLockstep && c.command.use == CommandUse::kWhileFresh) {
-    // The protocol delivers the command of every tick: always fresh.
-    c.command.use = CommandUse::kAlways;
-  }
-  c.command.timeout = positive(pnh_, "command/timeout", c.command.timeout);
-  c.command.time_constant = nonNegative(pnh_, "command/time_constant", c.command.time_constant);
-  c.command.v_sigma = nonNegative(pnh_, "command/v_sigma", c.command.v_sigma);
-  c.command.omega_sigma = nonNegative(pnh_, "command/omega_sigma", c.command.omega_sigma);
-  c.min_variance = positive(pnh_, "min_variance", c.min_variance);
-  c.initial_pose << finite(pnh_, "initial/x", 0.0), finite(pnh_, "initial/y", 0.0),
-      finite(pnh_, "initial/yaw", 0.0);
-  const double sigma_xy = nonNegative(pnh_, "initial/sigma_xy", 10.0);
-  c.initial_sigma << sigma_xy, sigma_xy, nonNegative(pnh_, "initial/sigma_yaw", 3.14159);
-  c.initial_twist_sigma << nonNegative(pnh_, "initial/sigma_v", 0.5),
-      nonNegative(pnh_, "initial/sigma_omega", 0.5);
-  loadSensorParameters(c);
-  core_ = EkfCore(c);
-
-  enabled_[kInitialPose] = param(pnh_, "initialpose/enabled", true);
-  // Names as the simulator writes them in MissionStatus.sensors (its own topic names,
-  // before any remapping on this node).
-  manifest_names_[param(pnh_, "manifest/initialpose", "initialpose")] = kInitialPose;
-  manifest_names_[param(pnh_, "manifest/gps", "gps/fix")] = kGps;
-  manifest_names_[param(pnh_, "manifest/imu", "imu/data")] = kImu;
-  manifest_names_[param(pnh_, "manifest/wheel_odom", "wheel_odom")] = kOdom;
-}
-
-void EkfNode::loadSensorParameters(EkfConfig& c) {
-  c.gps_gate = positive(pnh_, "gps/gate", c.gps_gate);
-  c.gps_reinit_after = atLeast(pnh_, "gps/reinit_after", c.gps_reinit_after, 0);
-  c.imu_gate = positive(pnh_, "imu/gate", c.imu_gate);
-  c.imu_rate_gate = positive(pnh_, "imu/rate_gate", c.imu_rate_gate);
-  c.odom_gate = positive(pnh_, "wheel_odom/gate", c.odom_gate);
-  c.odom_gate_1dof = positive(pnh_, "wheel_odom/gate_1dof", c.odom_gate_1dof);
-
-  overrides_.gps_sigma = nonNegative(pnh_, "gps/sigma", 0.0);
-  overrides_.gps_sigma_if_unknown = nonNegative(pnh_, "gps/sigma_if_unknown", 1.0);
-  overrides_.gyro_sigma = nonNegative(pnh_, "imu/yaw_rate_sigma", 0.0);
-  overrides_.yaw_sigma = nonNegative(pnh_, "imu/yaw_sigma", 0.0);
-  overrides_.odom_v_sigma = nonNegative(pnh_, "wheel_odom/v_sigma", 0.0);
-  overrides_.odom_omega_sigma = nonNegative(pnh_, "wheel_odom/omega_sigma", 0.0);
-  if (pnh_.hasParam("imu/use_yaw")) {
-    badParameter(pnh_, "imu/use_yaw", "replaced by imu/fuse [x, y, yaw, v, omega]");
-  }
-  // [x, y, yaw, v, omega]: what each sensor contributes; all false = not fused.
-  const FuseMask gps = fuseMask(pnh_, "gps/fuse", {true, true, false, false, false},
-                                {true, true, false, false, false});
-  if (gps[kX] != gps[kY]) {
-    badParameter(pnh_, "gps/fuse", "x and y together");
-  }
-  const FuseMask imu = fuseMask(pnh_, "imu/fuse", {false, false, true, false, true},
-                                {false, false, true, false, true});
-  const FuseMask odom = fuseMask(pnh_, "wheel_odom/fuse", {false, false, false, true, true},
-                                 {false, false, false, true, true});
-  overrides_.use_imu_yaw = imu[kYaw];
-  overrides_.use_imu_yaw_rate = imu[kOmega];
-  overrides_.use_odom_v = odom[kV];
-  overrides_.use_odom_omega = odom[kOmega];
-  enabled_[kGps] = param(pnh_, "gps/enabled", true) && gps[kX];
-  enabled_[kImu] = param(pnh_, "imu/enabled", true) && (imu[kYaw] || imu[kOmega]);
-  enabled_[kOdom] = param(pnh_, "wheel_odom/enabled", true) && (odom[kV] || odom[kOmega]);
 }
 
 template <class M>
@@ -231,52 +120,6 @@ void EkfNode::ensureStarted(Stamp t) {
   }
 }
 
-// ---------------------------------------------------------------- callbacks
-
-TickInputs* EkfNode::lockstepSlot(Input input, const ros::Time& stamp) {
-  ++counters_[input].received;
-  TickInputs* slot = assembler_.slot(toStamp(stamp));
-  if (slot == nullptr) {
-    record(input, Status::kRejectedStale);
-    return nullptr;
-  }
-  slot->received[input] = true;
-  return slot;
-}
-
-void EkfNode::enqueue(TimedEvent e) {
-  last_event_wall_ = ros::WallTime::now();
-  reorder_.push(std::move(e));
-  drainEvents(false);
-}
-
-bool EkfNode::admitEvent(int counter, const ros::Time& stamp) {
-  ++counters_[counter].received;
-  checkClock();
-  if (time_guard_.future(toStamp(stamp))) {
-    // Applied, it would put the filter time past every later message.
-    ++counters_[counter].future;
-    warnThrottled(counter, "rejected: stamped more than time/future_tolerance ahead of the clock");
-    return false;
-  }
-  return true;
-}
-
-void EkfNode::checkClock() {
-  if (!time_guard_.clockJumpedBack(toStamp(ros::Time::now()))) {
-    return;
-  }
-  // A bag played in a loop: everything held belongs to the old timeline.
-  ++clock_jumps_;
-  ROS_WARN("%s: clock jumped back by %.3f s (bag loop?): filter reset", name_.c_str(),
-           time_guard_.lastJumpSeconds());
-  reorder_.clear();
-  odom_pose_.reset();
-  started_ = false;
-  last_published_ = -1;
-  ++resets_;
-}
-
 std::optional<SensorMount> EkfNode::mountOf(int counter, const std::string& frame) {
   std::optional<SensorMount> m = frames_->mount(frame, kCounterNames[counter]);
   if (!m) {
@@ -285,48 +128,7 @@ std::optional<SensorMount> EkfNode::mountOf(int counter, const std::string& fram
   return m;
 }
 
-void EkfNode::drainEvents(bool flush) {
-  while (std::optional<TimedEvent> e = reorder_.pop(flush)) {
-    applyEvent(*e);
-  }
-}
-
-void EkfNode::onFlushTimer(const ros::WallTimerEvent&) {
-  // Input stopped (end of a bag, sensor outage): apply what the window still holds.
-  if (reorder_.size() > 0 && (ros::WallTime::now() - last_event_wall_).toSec() > flush_timeout_) {
-    drainEvents(true);
-  }
-}
-
-void EkfNode::applyEvent(const TimedEvent& e) {
-  if (const Command* cmd = std::get_if<Command>(&e.payload)) {
-    // The previous command holds up to this stamp; a late or unstamped one applies from now.
-    if (started_ && e.stamp > core_.stamp()) {
-      core_.predictTo(e.stamp);
-    }
-    core_.setCommand(*cmd);
-    counters_[kCommandCounter].count(Status::kAccepted);
-    return;
-  }
-  ensureStarted(e.stamp);
-  if (e.odom_pose) {
-    odom_pose_ = e.odom_pose;
-  }
-  const Status s = std::visit(
-      [this](const auto& m) -> Status {
-        using M = std::decay_t<decltype(m)>;
-        if constexpr (std::is_same_v<M, Command>) {
-          return Status::kAccepted;
-        } else {
-          return core_.update(m);
-        }
-      },
-      e.payload);
-  record(e.source, s);
-  if (publish_rate_ <= 0.0 && accepted(s)) {
-    publishEstimate();
-  }
-}
+// ---------------------------------------------------------------- callbacks
 
 void EkfNode::onGps(const sensor_msgs::NavSatFixConstPtr& msg) {
   if (mode_ == Mode::kEvent && !admitEvent(kGps, msg->header.stamp)) {
@@ -465,28 +267,6 @@ void EkfNode::onCommand(const geometry_msgs::TwistStampedConstPtr& msg) {
   processReadyTicks();
 }
 
-void EkfNode::onStatus(const ekf_dqn_msgs::MissionStatusConstPtr& msg) {
-  ++manifests_;
-  TickInputs* slot = assembler_.slot(toStamp(msg->header.stamp));
-  if (slot == nullptr) {
-    ROS_WARN_THROTTLE(5.0, "%s: mission/status for an already published tick ignored",
-                      name_.c_str());
-    return;
-  }
-  slot->has_manifest = true;
-  slot->episode = msg->episode;
-  slot->episode_tick = msg->tick;
-  slot->expected.fill(false);
-  for (const std::string& name : msg->sensors) {
-    const auto it = manifest_names_.find(name);
-    if (it != manifest_names_.end()) {
-      // wheel_odom is waited for even when disabled: map -> odom needs its pose.
-      slot->expected[it->second] = enabled_[it->second] || it->second == kOdom;
-    }
-  }
-  processReadyTicks();
-}
-
 void EkfNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStampedConstPtr& msg) {
   const std::optional<mrpt::poses::CPosePDFGaussian> pose = toPosePdf(msg->pose);
   if (mode_ == Mode::kLockstep) {
@@ -546,12 +326,6 @@ void EkfNode::resetFilter(const ekf_dqn_msgs::ResetFilter::Request& req,
   }
 }
 
-void EkfNode::onPublishTimer(const ros::TimerEvent&) {
-  if (started_ && core_.stamp() != last_published_) {
-    publishEstimate();
-  }
-}
-
 void EkfNode::onDiagnosticsTimer(const ros::WallTimerEvent&) {
   publishDiagnostics();
   if (mode_ == Mode::kLockstep && assembler_.pendingTicks() > 0 &&
@@ -559,63 +333,6 @@ void EkfNode::onDiagnosticsTimer(const ros::WallTimerEvent&) {
     ROS_WARN_THROTTLE(stall_warning_, "%s: lockstep stalled, %s", name_.c_str(),
                       assembler_.describeWaiting().c_str());
   }
-}
-
-// ---------------------------------------------------------------- lockstep
-
-void EkfNode::processReadyTicks() {
-  while (std::optional<ReadyTick> tick = assembler_.popReady()) {
-    applyTick(*tick);
-    last_progress_wall_ = ros::WallTime::now();
-  }
-}
-
-void EkfNode::applyTick(const ReadyTick& tick) {
-  const TickInputs& in = tick.inputs;
-  if (tick.skipped_ticks > 0) {
-    ROS_WARN("%s: started mid-tick, %d incomplete tick(s) skipped", name_.c_str(),
-             tick.skipped_ticks);
-  }
-  if (tick.superseded > 0) {
-    ROS_WARN(
-        "%s: %d incomplete tick(s) dropped, superseded by tick 0 of episode %u (their "
-        "missing input will not come)",
-        name_.c_str(), tick.superseded, in.episode);
-  }
-  if (tick.command_assumed) {
-    ROS_WARN("%s: first tick seen is episode tick %u, assuming a zero command before it",
-             name_.c_str(), in.episode_tick);
-  }
-  if (in.initial_pose) {
-    const Status s = core_.reset(in.stamp, *in.initial_pose);
-    record(kInitialPose, s);
-    if (accepted(s)) {
-      started_ = true;
-      ++resets_;
-    }
-  } else if (in.received[kInitialPose]) {
-    reject(kInitialPose, kBadQuaternion);  // arrived, could not be converted
-  }
-  ensureStarted(in.stamp);
-  core_.setCommand(tick.command);
-  core_.predictTo(in.stamp);
-  if (in.gps) {
-    record(kGps, core_.update(*in.gps));
-  } else if (in.received[kGps]) {
-    record(kGps, Status::kRejectedNonFinite);  // arrived without a fix
-  }
-  if (in.imu) {
-    record(kImu, core_.update(*in.imu));
-  }
-  if (in.odom) {
-    record(kOdom, core_.update(*in.odom));
-  }
-  if (in.odom_pose) {
-    odom_pose_ = in.odom_pose;
-  }
-  // A wheel_odom whose pose was invalid: no map -> odom for this tick rather than one
-  // built from another tick's odometry pose.
-  publishEstimate(!(in.received[kOdom] && !in.odom_pose));
 }
 
 // ---------------------------------------------------------------- output

@@ -9,6 +9,7 @@
 #include <string>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <ekf_dqn_common/strict_params.h>
 #include <ekf_dqn_msgs/MissionStatus.h>
 #include <ekf_dqn_msgs/ResetFilter.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -29,6 +30,8 @@
 #include "sensor_frames.h"
 
 namespace ekf_dqn_estimation {
+
+constexpr const char* kBadQuaternion = "orientation is not a finite unit quaternion";
 
 // Names of the counters_ entries (inputs, then cmd_vel), as in the diagnostics.
 extern const char* const kCounterNames[];
@@ -54,7 +57,7 @@ class EkfNode {
   static constexpr int kCommandCounter = kInputCount;  // counters_ index of cmd_vel
 
   void loadParameters();
-  void loadSensorParameters(EkfConfig& c);
+  void loadSensorParameters(ekf_dqn_common::StrictParams& p, EkfConfig& c);
   void subscribe();
   template <class M>
   void subscribeGuarded(const std::string& topic, int counter,
@@ -116,6 +119,7 @@ class EkfNode {
   double period_ = 0.1;
   double publish_rate_ = 0.0;
   double stall_warning_ = 5.0;
+  double diag_period_ = 1.0;  // wall s between diagnostics
   int queue_size_ = 100;
 
   std::array<SensorCounters, kInputCount + 1> counters_{};

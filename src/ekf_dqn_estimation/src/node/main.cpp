@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
     ros::spin();
   } catch (const std::exception& e) {
     // A bad parameter: say which and exit non-zero, without a core dump.
-    ROS_FATAL("%s", e.what());
+    ROS_FATAL("ekf_node: %s", e.what());
     return 1;
   }
   return 0;

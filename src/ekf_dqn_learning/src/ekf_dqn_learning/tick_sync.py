@@ -6,6 +6,10 @@ mission/status for t_k has arrived (its `sensors` list is the tick manifest), ev
 topic the consumer uses has arrived with stamp t_k, and so has every topic the consumer
 needs from other nodes (the EKF's prediction, for EKF-DQN). Stamps are integer
 nanoseconds, compared exactly; the simulator computes them from integer tick counts.
+
+Which incomplete tick may be dropped is the lockstep tick rule of docs/architecture.md,
+shared with the EKF's assembler and tested against the same table of arrival sequences
+(tests/fixtures/lockstep_arrivals.yaml).
 """
 
 import threading
@@ -38,8 +42,10 @@ class TickAssembler:
         self.required_topics = frozenset(required_topics)
         self._pending: Dict[int, Dict[str, Any]] = {}
         self._manifests: Dict[int, tuple] = {}
+        self._episode_ticks: Dict[int, int] = {}
         self._last_taken_ns: Optional[int] = None
         self.dropped_stale = 0
+        self.dropped_incomplete = 0
 
     def add(self, topic: str, stamp_ns: int, msg: Any) -> None:
         """Stores one message; `topic` is the relative name as the manifest spells it."""
@@ -48,10 +54,13 @@ class TickAssembler:
             return
         self._pending.setdefault(stamp_ns, {})[topic] = msg
 
-    def add_status(self, stamp_ns: int, status: Any, manifest: Iterable[str]) -> None:
+    def add_status(self, stamp_ns: int, status: Any, manifest: Iterable[str],
+                   tick: int) -> None:
+        """The tick manifest; `tick` is MissionStatus.tick (0: an episode starts)."""
         self.add(STATUS_TOPIC, stamp_ns, status)
         if STATUS_TOPIC in self._pending.get(stamp_ns, {}):
             self._manifests[stamp_ns] = tuple(manifest)
+            self._episode_ticks[stamp_ns] = tick
 
     def missing(self, stamp_ns: int) -> set:
         """Topics tick `stamp_ns` still waits for (the status itself included)."""
@@ -62,28 +71,53 @@ class TickAssembler:
         return wanted - set(have)
 
     def take(self, after_ns: Optional[int] = None) -> Optional[Tick]:
-        """The earliest complete tick stamped after `after_ns`, or None.
+        """The oldest pending tick stamped after `after_ns` once it is complete, or None.
 
+        The caller names `after_ns` when a reply told it which tick comes next (sim/reset's
+        stamp); an older incomplete tick is otherwise only dropped as the tick rule says.
         Everything stamped at or before the returned tick is discarded, so memory stays
         bounded by the ticks in flight.
         """
-        for stamp in sorted(self._pending):
-            if after_ns is not None and stamp <= after_ns:
+        if after_ns is not None:
+            for stamp in [s for s in self._pending if s <= after_ns]:
+                self._drop(stamp)
+        while self._pending:
+            stamps = sorted(self._pending)
+            first, later = stamps[0], stamps[1:]
+            if not self.missing(first):
+                msgs = self._pending[first]
+                tick = Tick(first, msgs[STATUS_TOPIC], self._manifests[first],
+                            {t: m for t, m in msgs.items() if t != STATUS_TOPIC})
+                self._discard_up_to(first)
+                return tick
+            if first not in self._manifests and any(s in self._manifests for s in later):
+                self._drop(first)  # never gets a manifest (e.g. a manual initialpose)
                 continue
-            if self.missing(stamp):
+            complete = [s for s in later if not self.missing(s)]
+            if self._last_taken_ns is None and complete:
+                self._drop(first)  # joined in the middle of it
                 continue
-            msgs = self._pending[stamp]
-            tick = Tick(stamp, msgs[STATUS_TOPIC], self._manifests[stamp],
-                        {t: m for t, m in msgs.items() if t != STATUS_TOPIC})
-            self._discard_up_to(stamp)
-            return tick
+            restart = [s for s in complete if self._episode_ticks.get(s) == 0]
+            if restart:
+                # A reset superseded every older tick: their missing input will not come.
+                for stamp in [s for s in stamps if s < restart[0]]:
+                    self._drop(stamp)
+                continue
+            return None
         return None
+
+    def _drop(self, stamp_ns: int) -> None:
+        self.dropped_incomplete += 1
+        del self._pending[stamp_ns]
+        self._manifests.pop(stamp_ns, None)
+        self._episode_ticks.pop(stamp_ns, None)
 
     def _discard_up_to(self, stamp_ns: int) -> None:
         self._last_taken_ns = stamp_ns
         for stamp in [s for s in self._pending if s <= stamp_ns]:
             del self._pending[stamp]
             self._manifests.pop(stamp, None)
+            self._episode_ticks.pop(stamp, None)
 
     def pending_stamps(self):
         """Stamps with buffered messages, oldest first."""
@@ -104,9 +138,10 @@ class SharedTickAssembler(TickAssembler):
             super().add(topic, stamp_ns, msg)
             self._cond.notify_all()
 
-    def add_status(self, stamp_ns: int, status: Any, manifest: Iterable[str]) -> None:
+    def add_status(self, stamp_ns: int, status: Any, manifest: Iterable[str],
+                   tick: int) -> None:
         with self._cond:
-            super().add_status(stamp_ns, status, manifest)
+            super().add_status(stamp_ns, status, manifest, tick)
 
     def wait_take(self, after_ns: Optional[int], timeout: float,
                   give_up: Callable[[], bool] = lambda: False) -> Optional[Tick]:

@@ -110,7 +110,8 @@ class LockstepEnv(MissionEnv):
         return braked
 
     def _on_status(self, msg):
-        self._assembler.add_status(conversions.stamp_ns(msg.header.stamp), msg, msg.sensors)
+        self._assembler.add_status(conversions.stamp_ns(msg.header.stamp), msg, msg.sensors,
+                                   msg.tick)
 
     # ------------------------------------------------------------------ protocol
 

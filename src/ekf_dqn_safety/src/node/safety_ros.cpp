@@ -1,12 +1,11 @@
 #include "safety_ros.h"
 
+#include <ekf_dqn_common/strict_params.h>
 #include <ekf_dqn_msgs/SafetyStatus.h>
 #include <opencv2/core/utility.hpp>
 
 #include <algorithm>
 #include <chrono>
-
-#include "strict_params.h"
 
 namespace ekf_dqn_safety {
 namespace {
@@ -16,7 +15,7 @@ constexpr char kDepthTopic[] = "camera/depth/image_raw";
 
 NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   NodeOptions o;
-  StrictParams p(pnh);
+  ekf_dqn_common::StrictParams p(pnh, "the ekf_dqn_safety README");
   p.get("enabled", o.enabled);
   p.get("lockstep", o.lockstep);
   p.get("model", o.model);
@@ -26,10 +25,9 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.get("clear_frames", o.braking.clear_frames);
   p.get("camera_timeout", o.braking.camera_timeout);
   p.rejectUnknown();
-  if (!(o.frame_wait > 0)) throw std::invalid_argument("parameter ~frame_wait must be > 0");
-  if (o.threads < 1) throw std::invalid_argument("parameter ~threads must be >= 1");
-  if (o.enabled && o.model.empty())
-    throw std::invalid_argument("parameter ~model (the model's .yaml) is required");
+  if (!(o.frame_wait > 0)) p.fail("frame_wait", "> 0");
+  if (o.threads < 1) p.fail("threads", ">= 1");
+  if (o.enabled && o.model.empty()) p.fail("model", "set (the model's .yaml)");
   return o;
 }
 

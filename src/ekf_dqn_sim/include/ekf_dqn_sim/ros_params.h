@@ -2,6 +2,7 @@
 // sensors.yaml loaded into the node's private namespace) into the core config.
 #pragma once
 
+#include <ekf_dqn_common/strict_params.h>
 #include <ros/node_handle.h>
 
 #include <string>
@@ -26,8 +27,13 @@ struct NodeOptions {
   std::string map_frame = "map", odom_frame = "odom", base_frame = "base_link";
 };
 
-// Throws std::invalid_argument naming the parameter on a bad value.
-NodeOptions loadNodeOptions(const ros::NodeHandle& pnh);
-SimConfig loadSimConfig(const ros::NodeHandle& pnh);
+struct SimParams {
+  NodeOptions options;
+  SimConfig config;
+};
+
+// Throws std::invalid_argument naming the parameter on a bad value, and listing every
+// private parameter the simulator does not know (a misspelling).
+SimParams loadParams(const ros::NodeHandle& pnh);
 
 }  // namespace ekf_dqn_sim

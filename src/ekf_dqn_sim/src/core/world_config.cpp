@@ -9,9 +9,16 @@
 #include <sstream>
 
 #include "ekf_dqn_sim/geometry.h"
+#include "ekf_dqn_sim/reachability.h"
 
 namespace ekf_dqn_sim {
 namespace {
+
+// Sane bounds (README "World files"): a value beyond them is a typo, and would make the
+// reachability grid (0.05 m cells over the walls) absurdly large.
+constexpr double kMaxCoordinate = 100.0;  // m, |x| and |y| of every point
+constexpr double kMaxLength = 100.0;      // m, box side, target and person radius
+constexpr double kMaxHeight = 10.0;       // m, box and person height
 
 // Carries the file name and the dotted field path so every error names both.
 class Reader {
@@ -29,9 +36,12 @@ class Reader {
   void checkKeys(const YAML::Node& n, const std::string& field,
                  const std::set<std::string>& allowed) const {
     requireMap(n, field);
+    // yaml-cpp keeps both entries of a repeated key and n[key] returns one of them.
+    std::set<std::string> seen;
     for (const auto& kv : n) {
       const std::string key = kv.first.as<std::string>();
       if (!allowed.count(key)) fail(join(field, key), "unknown key");
+      if (!seen.insert(key).second) fail(join(field, key), "duplicate key");
     }
   }
 
@@ -76,7 +86,26 @@ class Reader {
 
   Vec2 vec2(const YAML::Node& n, const std::string& field) const {
     if (!n.IsSequence() || n.size() != 2) fail(field, "expected [x, y]");
-    return {number(n[0], field + "[0]"), number(n[1], field + "[1]")};
+    return {coordinate(n[0], field + "[0]"), coordinate(n[1], field + "[1]")};
+  }
+
+  double coordinate(const YAML::Node& n, const std::string& field) const {
+    const double v = number(n, field);
+    if (std::abs(v) > kMaxCoordinate)
+      fail(field, "must be within +-" + text(kMaxCoordinate) + " m of the map origin");
+    return v;
+  }
+
+  // A positive size up to `max`.
+  void size(double v, const std::string& field, double max) const {
+    if (v <= 0.0) fail(field, "must be > 0");
+    if (v > max) fail(field, "must be <= " + text(max) + " m");
+  }
+
+  static std::string text(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
   }
 
   Rgb color(const YAML::Node& n, const std::string& field) const {
@@ -113,7 +142,9 @@ BoxSpec readBox(const Reader& r, const YAML::Node& n, const std::string& f, bool
   b.size_x = r.number(s[0], f + ".size[0]");
   b.size_y = r.number(s[1], f + ".size[1]");
   b.size_z = r.number(s[2], f + ".size[2]");
-  if (b.size_x <= 0 || b.size_y <= 0 || b.size_z <= 0) r.fail(f + ".size", "must be > 0");
+  r.size(b.size_x, f + ".size[0]", kMaxLength);
+  r.size(b.size_y, f + ".size[1]", kMaxLength);
+  r.size(b.size_z, f + ".size[2]", kMaxHeight);
   b.yaw = r.numberOr(n, f, "yaw", 0.0);
   b.color = n["color"] ? r.color(n["color"], f + ".color") : def_color;
   return b;
@@ -125,6 +156,8 @@ PersonSpec readPerson(const Reader& r, const YAML::Node& n, const std::string& f
   p.name = r.string(n, f, "name");
   p.radius = n["radius"] ? r.positive(n, f, "radius") : p.radius;
   p.height = n["height"] ? r.positive(n, f, "height") : p.height;
+  r.size(p.radius, f + ".radius", kMaxLength);
+  r.size(p.height, f + ".height", kMaxHeight);
   if (p.height < 2.0 * p.radius) r.fail(f + ".height", "must be >= 2 * radius");
   p.speed = r.numberOr(n, f, "speed", 0.0);
   if (p.speed < 0) r.fail(f + ".speed", "must be >= 0");
@@ -170,6 +203,19 @@ void validate(const Reader& r, const WorldConfig& w) {
     if (robotOverlapsBox(w.start.pose, fp, b))
       r.fail("start", "start pose overlaps '" + b.name + "'");
   }
+  // The robot's half width: narrower gaps cannot be passed whatever the heading.
+  const Reachability reach = reachability(w, 0.5 * fp.width);
+  if (!reach.start_free)
+    r.fail("start", "outside the room, or closer to a wall or obstacle than the robot's half "
+                    "width (" + Reader::text(0.5 * fp.width) + " m)");
+  if (!reach.enclosed)
+    r.fail("start", "not inside a room closed by walls: the robot can drive out of the world");
+  for (size_t i = 0; i < w.targets.size(); ++i) {
+    if (!reach.target_reachable[i])
+      r.fail(Reader::index("targets", i) + ".center",
+             "target '" + w.targets[i].name + "' is outside the room or unreachable from the " +
+                 "start (no path for the robot, " + Reader::text(fp.width) + " m wide)");
+  }
 }
 
 }  // namespace
@@ -211,6 +257,7 @@ WorldConfig loadWorldString(const std::string& yaml_text, const std::string& sou
     t.name = r.string(n, f, "name");
     t.center = r.vec2(r.require(n, f, "center"), f + ".center");
     t.radius = n["radius"] ? r.positive(n, f, "radius") : t.radius;
+    r.size(t.radius, f + ".radius", kMaxLength);
     t.color = r.color(r.require(n, f, "color"), f + ".color");
     w.targets.push_back(t);
   }
@@ -224,7 +271,8 @@ WorldConfig loadWorldString(const std::string& yaml_text, const std::string& sou
 
   const YAML::Node start = r.require(root, "", "start");
   r.checkKeys(start, "start", {"x", "y", "theta", "random_xy", "random_theta"});
-  w.start.pose = {r.number(start, "start", "x"), r.number(start, "start", "y"),
+  w.start.pose = {r.coordinate(r.require(start, "start", "x"), "start.x"),
+                  r.coordinate(r.require(start, "start", "y"), "start.y"),
                   r.number(start, "start", "theta")};
   w.start.random_xy = r.numberOr(start, "start", "random_xy", 0.0);
   w.start.random_theta = r.numberOr(start, "start", "random_theta", 0.0);

@@ -17,8 +17,10 @@
 namespace ekf_dqn_sim {
 
 SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : nh_(nh), pnh_(pnh), opt_(loadNodeOptions(pnh)) {
-  const SimConfig cfg = loadSimConfig(pnh_);
+    : nh_(nh), pnh_(pnh) {
+  const SimParams params = loadParams(pnh_);
+  opt_ = params.options;
+  const SimConfig& cfg = params.config;
   sim_ = std::make_unique<Simulator>(loadWorldFile(opt_.world_file), cfg);
   period_ns_ = std::llround(cfg.control_period * 1e9);
 
