@@ -12,7 +12,8 @@ diagnostics_period: 1.0   # wall seconds between diagnostics messages
 
 # The GPS datum (the map origin): `datum: auto` takes the first valid fix (published latched
 # on ekf/datum); {latitude, longitude, altitude} fixes it. The stack loads config/datum.yaml
-# (shared with the simulator and the learner) after this file. Unset = auto.
+# (shared with the simulator and the learner) after this file. Required (ekf.launch datum:=auto
+# sets auto).
 
 time:                     # event mode only (lockstep: the simulator owns time)
   future_tolerance: 1.0   # s a message may be stamped ahead of the clock; beyond: rejected, counted
@@ -24,7 +25,8 @@ time:                     # event mode only (lockstep: the simulator owns time)
 
 prediction:
   horizon: 2              # P: states 1..P ticks ahead in ekf/prediction
-  period: 0.1             # s between horizons (the control period)
+  period: 0.1             # s between horizons (the control period); the stack replaces it by
+                          # the name simulator/control_period, so the tick is set once
 
 event:
   publish_rate: 0.0       # Hz of sim/ROS time; 0 = publish after every measurement

@@ -15,7 +15,7 @@
   <arg name="learner" default="true" doc="false: only simulator + EKF (tests drive them)"/>
   <arg name="ekf" default="true" doc="false: no EKF (DQN and Q-learning do not need it)"/>
   <arg name="task" default="default"
-       doc="config/tasks/TASK/: control tick and EKF horizon period (default: 0.5 s; paper: 0.1 s)"/>
+       doc="config/tasks/TASK/: control tick = EKF horizon period (default: 0.5 s; paper: 0.1 s)"/>
   <arg name="world" default="$(dirname)/../config/worlds/track.yaml"
        doc="a world file, e.g. config/worlds/track_people.yaml (people walking)"/>
   <arg name="config_dir" default="$(dirname)/../config"/>

@@ -19,7 +19,9 @@
   <node if="$(arg ekf)" pkg="ekf_dqn_estimation" type="ekf_node" name="ekf" output="$(arg output)"
         required="true">
     <rosparam file="$(arg config_dir)/ekf.yaml" command="load"/>
-    <rosparam file="$(arg config_dir)/tasks/$(arg task)/ekf.yaml" command="load"/>
+    <!-- The horizons are control ticks apart: the EKF reads the simulator's own period
+         (config/tasks/TASK/simulator.yaml), so the tick is set in one place. -->
+    <param name="prediction/period" value="simulator/control_period"/>
     <rosparam file="$(arg config_dir)/datum.yaml" command="load"/>
     <rosparam file="$(arg config_dir)/robot.yaml" command="load"/>
     <param name="mode" value="lockstep"/>

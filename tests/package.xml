@@ -7,9 +7,25 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <!-- Everything the test nodes in nodes/ import or start. -->
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
+  <test_depend>rosbag</test_depend>
+  <test_depend>rosparam</test_depend>
+  <test_depend>rosgraph</test_depend>
   <test_depend>ekf_dqn_msgs</test_depend>
+  <test_depend>ekf_dqn_sim</test_depend>
+  <test_depend>ekf_dqn_estimation</test_depend>
+  <test_depend>ekf_dqn_learning</test_depend>
+  <test_depend>ekf_dqn_safety</test_depend>
+  <test_depend>diagnostic_msgs</test_depend>
+  <test_depend>genpy</test_depend>
   <test_depend>geometry_msgs</test_depend>
+  <test_depend>nav_msgs</test_depend>
+  <test_depend>sensor_msgs</test_depend>
   <test_depend>std_msgs</test_depend>
+  <test_depend>tf2_msgs</test_depend>
+  <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-scipy</test_depend>
+  <test_depend>python3-yaml</test_depend>
 </package>

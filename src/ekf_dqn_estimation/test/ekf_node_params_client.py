@@ -27,9 +27,17 @@ class ParamsClient(unittest.TestCase):
                       'accepted' % (' '.join(params), TIMEOUT))
         return p.returncode, p.stdout
 
+    # The parameters that have no default (config/ekf.yaml and config/datum.yaml set them).
+    REQUIRED = {'prediction/period': '0.1', 'datum': 'auto'}
+
     def check(self, case, param, value, expect):
         name = 'ekf_bad_params_%d' % case
-        rc, out = self.run_node(name, '_%s:=%s' % (param, value))
+        given = dict(self.REQUIRED)
+        if value is None:
+            del given[param]
+        else:
+            given[param] = value
+        rc, out = self.run_node(name, *['_%s:=%s' % kv for kv in given.items()])
         self.assertEqual(rc, 1, 'exit code %d (134 = abort), output:\n%s' % (rc, out))
         self.assertIn('/%s/%s' % (name, param), out)
         self.assertIn(expect, out)
@@ -55,6 +63,18 @@ class ParamsClient(unittest.TestCase):
 
     def test_out_of_range_period(self):
         self.check(7, 'prediction/period', '0', 'must be > 0')
+
+    def test_misspelled_parameter_is_named(self):
+        self.check(8, 'gps/sigma_horizonal', '1.0', 'unknown parameter')
+
+    def test_period_is_required(self):
+        self.check(9, 'prediction/period', None, 'must be set')
+
+    def test_datum_is_required(self):
+        self.check(10, 'datum', None, 'must be set')
+
+    def test_period_from_a_parameter_that_is_unset(self):
+        self.check(11, 'prediction/period', '/no_simulator/control_period', 'which is not set')
 
 
 if __name__ == '__main__':

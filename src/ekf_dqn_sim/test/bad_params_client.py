@@ -25,6 +25,7 @@ BAD = [
     ('camera/hfov_deg', 180.0, 'must be in (0, 180) deg'),
     ('sonar/max_range', 0.1, 'must be > sonar/min_range'),
     ('max_steps', -5, 'must be >= 1, got -5'),
+    ('gps/sigma_horizonal', 0.3, 'unknown parameter'),
 ]
 
 
@@ -36,9 +37,9 @@ class BadParamsTest(unittest.TestCase):
         cls.world_file = rospy.get_param('~world_file')
         cls.binary = roslib.packages.find_node('ekf_dqn_sim', 'simulator_node')[0]
 
-    def run_node(self, name, overrides):
-        """Runs simulator_node as /name with the config files plus `overrides`;
-        returns (exit code, combined output)."""
+    def run_node(self, name, overrides, drop=None):
+        """Runs simulator_node as /name with the config files plus `overrides`, less the
+        subtree `drop`; returns (exit code, combined output)."""
         ns = '/' + name + '/'
         for f in SIM_FILES:
             for params, _ in rosparam.load_file(os.path.join(self.config_dir, f),
@@ -47,6 +48,8 @@ class BadParamsTest(unittest.TestCase):
         rospy.set_param(ns + 'world_file', self.world_file)
         for key, value in overrides.items():
             rospy.set_param(ns + key, value)
+        if drop:
+            rospy.delete_param(ns + drop)
         try:
             p = subprocess.run([self.binary, '__name:=' + name], stdout=subprocess.PIPE,
                                stderr=subprocess.STDOUT, timeout=60)
@@ -61,6 +64,12 @@ class BadParamsTest(unittest.TestCase):
         self.assertIn('FATAL', out)
         self.assertIn('parameter /%s/%s ' % (name, param), out)
         self.assertIn(words, out)
+
+    def test_datum_is_required(self):
+        name = 'bad_sim_no_datum'
+        code, out = self.run_node(name, {}, drop='datum')
+        self.assertEqual(code, 1, out)
+        self.assertIn('parameter /%s/datum/latitude must be set' % name, out)
 
     def test_config_files_are_accepted(self):
         # Control: the same harness with valid parameters gets as far as the lockstep

@@ -1,5 +1,6 @@
 #include "node_params.h"
 
+#include <ros/names.h>
 #include <ros/param.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
@@ -87,7 +88,7 @@ double predictionPeriod(StrictParams& p, const std::string& name) {
   if (value.getType() != XmlRpc::XmlRpcValue::TypeString) {
     return p.positive(name, 0.0);
   }
-  const std::string source = static_cast<std::string>(value);
+  const std::string source = ros::names::resolve(static_cast<std::string>(value));
   XmlRpc::XmlRpcValue v;
   if (!ros::param::get(source, v)) {
     p.fail(name, "seconds or a parameter name; it names " + source + ", which is not set");

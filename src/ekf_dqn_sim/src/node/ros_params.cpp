@@ -77,13 +77,16 @@ SimConfig loadSimConfig(StrictParams& p) {
   p.get("start_sigma_theta", c.start_sigma_theta);
   p.get("initialpose_noise", c.initialpose_noise);
 
-  p.get("robot/wheel_radius", c.robot.wheel_radius);
-  p.get("robot/wheel_separation", c.robot.wheel_separation);
-  p.get("robot/length", c.robot.length);
-  p.get("robot/width", c.robot.width);
-  p.get("robot/height", c.robot.height);
-  p.get("robot/mass", c.robot.mass);
-  p.get("robot/max_wheel_speed", c.robot.max_wheel_speed);
+  // The robot is config/robot.yaml's, shared with the EKF and the learner: no default.
+  const std::pair<const char*, double*> robot[] = {
+      {"robot/wheel_radius", &c.robot.wheel_radius},
+      {"robot/wheel_separation", &c.robot.wheel_separation},
+      {"robot/length", &c.robot.length},
+      {"robot/width", &c.robot.width},
+      {"robot/height", &c.robot.height},
+      {"robot/mass", &c.robot.mass},
+      {"robot/max_wheel_speed", &c.robot.max_wheel_speed}};
+  for (const auto& [name, value] : robot) *value = p.required<double>(name, "config/robot.yaml");
 
   p.get("gps/enabled", c.gps.enabled);
   p.get("gps/rate", c.gps.rate_hz);
@@ -97,9 +100,10 @@ SimConfig loadSimConfig(StrictParams& p) {
   p.get("gps/antenna_y", c.gps.antenna_y);
 
   // The map origin is shared with the EKF and the learner (config/datum.yaml).
-  p.get("datum/latitude", c.gps.datum_latitude);
-  p.get("datum/longitude", c.gps.datum_longitude);
-  p.get("datum/altitude", c.gps.datum_altitude);
+  // No default: a silent origin would put the map frame elsewhere than the EKF's.
+  c.gps.datum_latitude = p.required<double>("datum/latitude", "config/datum.yaml");
+  c.gps.datum_longitude = p.required<double>("datum/longitude", "config/datum.yaml");
+  c.gps.datum_altitude = p.required<double>("datum/altitude", "config/datum.yaml");
 
   p.get("imu/enabled", c.imu.enabled);
   p.get("imu/rate", c.imu.rate_hz);
