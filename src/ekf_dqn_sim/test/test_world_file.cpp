@@ -109,7 +109,7 @@ TEST(WorldFile, StartOutsideTheRoom) {
               "'start': outside the room");
   // A gap in the walls: the robot could drive out of the world.
   expectError(replace(kValid, "center: [5, 0], size: [0.2, 6, 1]", "center: [5, 2], size: [0.2, 2, 1]"),
-              "'start': not inside a room");
+              "'start': outside the room, or the walls do not close it");
 }
 
 TEST(WorldFile, TargetOutsideTheRoomOrUnreachable) {

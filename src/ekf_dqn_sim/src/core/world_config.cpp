@@ -209,7 +209,8 @@ void validate(const Reader& r, const WorldConfig& w) {
     r.fail("start", "outside the room, or closer to a wall or obstacle than the robot's half "
                     "width (" + Reader::text(0.5 * fp.width) + " m)");
   if (!reach.enclosed)
-    r.fail("start", "not inside a room closed by walls: the robot can drive out of the world");
+    r.fail("start", "outside the room, or the walls do not close it: the robot can drive out "
+                    "of the world");
   for (size_t i = 0; i < w.targets.size(); ++i) {
     if (!reach.target_reachable[i])
       r.fail(Reader::index("targets", i) + ".center",
