@@ -32,6 +32,10 @@ echo "== make reproduce in small (tests/reproduce_smoke_test.py: 4 short runs th
 /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/reproduce_smoke_test.py \
   --junitxml="$results/pytest/reproduce_smoke.xml" || status=1
 
+echo "== catkin_make install, then one episode from the install space (tests/install_smoke_test.py)"
+/usr/bin/python3 -m pytest -q -p no:cacheprovider tests/install_smoke_test.py \
+  --junitxml="$results/pytest/install_smoke.xml" || status=1
+
 echo "== summary"
 scripts/test_summary.py "$results" || status=1
 exit $status

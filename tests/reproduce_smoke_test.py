@@ -59,7 +59,8 @@ def test_every_run_trains_and_evaluates_in_parallel(sweep):
         # ... and records the task it ran on, which a resume must match.
         environment = json.loads((folder / 'environment.json').read_text())
         assert environment['simulator/control_period'] == 0.5
-        assert environment['ekf/prediction/period'] == 0.5
+        # The EKF's period is the simulator's: the parameter names it.
+        assert environment['ekf/prediction/period'] == 'simulator/control_period'
         assert environment['world'] == 'track.yaml' and len(environment['world_sha256']) == 64
     record = json.loads((tmp / 'runs' / 'sweep.json').read_text())
     assert record['runs'] == 4 and record['jobs'] == 2 and record['wall_s'] > 0
