@@ -27,8 +27,9 @@ def in_install(command, timeout):
 
 
 def test_an_installed_workspace_runs_one_episode(tmp_path):
-    built = subprocess.run(['catkin_make', 'install', '-j1'], cwd=WS, capture_output=True,
-                           text=True, timeout=900)
+    # catkin_make takes the workspace from $PWD, not from the working directory.
+    built = subprocess.run(['catkin_make', 'install', '-j1'], cwd=WS, env=dict(os.environ, PWD=WS),
+                           capture_output=True, text=True, timeout=900)
     assert built.returncode == 0, built.stdout[-3000:] + built.stderr[-3000:]
     found = in_install('for p in ekf_dqn_bringup ekf_dqn_sim ekf_dqn_estimation '
                        'ekf_dqn_learning ekf_dqn_safety; do rospack find $p; done', 60)

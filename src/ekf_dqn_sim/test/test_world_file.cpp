@@ -108,16 +108,17 @@ TEST(WorldFile, StartOutsideTheRoom) {
   expectError(replace(kValid, "{x: 0, y: 0, theta: 0}", "{x: 7, y: 0, theta: 0}"),
               "'start': outside the room");
   // A gap in the walls: the robot could drive out of the world.
-  expectError(replace(kValid, "center: [5, 0], size: [0.2, 6, 1]", "center: [5, 2], size: [0.2, 2, 1]"),
-              "'start': outside the room, or the walls do not close it");
+  expectError(
+      replace(kValid, "center: [5, 0], size: [0.2, 6, 1]", "center: [5, 2], size: [0.2, 2, 1]"),
+      "'start': outside the room, or the walls do not close it");
 }
 
 TEST(WorldFile, TargetOutsideTheRoomOrUnreachable) {
   expectError(replace(kValid, "center: [2, 0]", "center: [7, 0]"), "targets[0].center");
   // A divider wall across the room between the start and the target.
-  expectError(std::string(kValid) +
-                  "obstacles:\n  - {name: divider, center: [1, 0], size: [0.2, 6, 1]}\n",
-              "targets[0].center': target 'green' is outside the room or unreachable");
+  expectError(
+      std::string(kValid) + "obstacles:\n  - {name: divider, center: [1, 0], size: [0.2, 6, 1]}\n",
+      "targets[0].center': target 'green' is outside the room or unreachable");
   // A gap of 0.3 m is narrower than the robot (0.381 m): still unreachable.
   expectError(std::string(kValid) +
                   "obstacles:\n  - {name: d1, center: [1, -1.6], size: [0.2, 2.8, 1]}\n"

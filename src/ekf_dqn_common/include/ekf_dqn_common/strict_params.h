@@ -140,8 +140,7 @@ class StrictParams {
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
     throw std::invalid_argument("unknown parameter" + std::string(names.size() > 1 ? "s " : " ") +
-                                list + " (misspelled? every parameter is listed in " + doc_ +
-                                ")");
+                                list + " (misspelled? every parameter is listed in " + doc_ + ")");
   }
 
  private:

@@ -98,13 +98,13 @@ void EkfNode::loadSensorParameters(StrictParams& p, EkfConfig& c) {
     p.fail("imu/use_yaw", "replaced by imu/fuse [x, y, yaw, v, omega]");
   }
   // [x, y, yaw, v, omega]: what each sensor contributes; all false = not fused.
-  const FuseMask gps = fuseMask(p, "gps/fuse", {true, true, false, false, false},
-                                {true, true, false, false, false});
+  const FuseMask gps =
+      fuseMask(p, "gps/fuse", {true, true, false, false, false}, {true, true, false, false, false});
   if (gps[kX] != gps[kY]) {
     p.fail("gps/fuse", "x and y together");
   }
-  const FuseMask imu = fuseMask(p, "imu/fuse", {false, false, true, false, true},
-                                {false, false, true, false, true});
+  const FuseMask imu =
+      fuseMask(p, "imu/fuse", {false, false, true, false, true}, {false, false, true, false, true});
   const FuseMask odom = fuseMask(p, "wheel_odom/fuse", {false, false, false, true, true},
                                  {false, false, false, true, true});
   overrides_.use_imu_yaw = imu[kYaw];

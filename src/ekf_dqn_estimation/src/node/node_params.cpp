@@ -53,8 +53,9 @@ MapDatum mapDatum(StrictParams& p, const std::string& name) {
   XmlRpc::XmlRpcValue value;
   if (!p.raw(name, value)) {
     // No silent origin: the map frame would be somewhere else than the simulator's.
-    p.fail(name, "set: 'auto' (the first valid fix) or {latitude, longitude, altitude} "
-                 "(config/datum.yaml)");
+    p.fail(name,
+           "set: 'auto' (the first valid fix) or {latitude, longitude, altitude} "
+           "(config/datum.yaml)");
   }
   if (value.getType() == XmlRpc::XmlRpcValue::TypeString &&
       static_cast<std::string>(value) == "auto") {
@@ -82,8 +83,9 @@ MapDatum mapDatum(StrictParams& p, const std::string& name) {
 double predictionPeriod(StrictParams& p, const std::string& name) {
   XmlRpc::XmlRpcValue value;
   if (!p.raw(name, value)) {
-    p.fail(name, "set: seconds between horizons, or the name of the parameter that holds "
-                 "them (e.g. /simulator/control_period)");
+    p.fail(name,
+           "set: seconds between horizons, or the name of the parameter that holds "
+           "them (e.g. /simulator/control_period)");
   }
   if (value.getType() != XmlRpc::XmlRpcValue::TypeString) {
     return p.positive(name, 0.0);

@@ -10,8 +10,8 @@
 namespace ekf_dqn_sim {
 
 struct Reachability {
-  bool start_free = false;  // the start cell is at least `clearance` from every box
-  bool enclosed = false;    // the fill never reached the border: walls close the room
+  bool start_free = false;             // the start cell is at least `clearance` from every box
+  bool enclosed = false;               // the fill never reached the border: walls close the room
   std::vector<bool> target_reachable;  // per target: a reached cell lies within its radius
   std::size_t cells_reached = 0;
 };

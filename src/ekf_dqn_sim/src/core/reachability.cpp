@@ -37,9 +37,11 @@ Reachability reachability(const WorldConfig& w, double clearance, double resolut
   for (const BoxSpec& b : w.boxes) {
     const double r = 0.5 * std::hypot(b.size_x, b.size_y) + clearance;
     const long i0 = std::max(0L, static_cast<long>(std::floor((b.center.x - r - x0) / resolution)));
-    const long i1 = std::min(nx - 1, static_cast<long>(std::ceil((b.center.x + r - x0) / resolution)));
+    const long i1 =
+        std::min(nx - 1, static_cast<long>(std::ceil((b.center.x + r - x0) / resolution)));
     const long j0 = std::max(0L, static_cast<long>(std::floor((b.center.y - r - y0) / resolution)));
-    const long j1 = std::min(ny - 1, static_cast<long>(std::ceil((b.center.y + r - y0) / resolution)));
+    const long j1 =
+        std::min(ny - 1, static_cast<long>(std::ceil((b.center.y + r - y0) / resolution)));
     for (long j = j0; j <= j1; ++j)
       for (long i = i0; i <= i1; ++i)
         if (circleBoxDistance(centre(i, j), b) < clearance) blocked[j * nx + i] = 1;
@@ -62,8 +64,7 @@ Reachability reachability(const WorldConfig& w, double clearance, double resolut
     const Vec2 p = centre(i, j);
     for (std::size_t t = 0; t < w.targets.size(); ++t) {
       const Vec2& tc = w.targets[t].center;
-      if (std::hypot(p.x - tc.x, p.y - tc.y) <= w.targets[t].radius)
-        out.target_reachable[t] = true;
+      if (std::hypot(p.x - tc.x, p.y - tc.y) <= w.targets[t].radius) out.target_reachable[t] = true;
     }
     const long di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
     for (int k = 0; k < 4; ++k) {

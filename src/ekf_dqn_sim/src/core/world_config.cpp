@@ -206,11 +206,14 @@ void validate(const Reader& r, const WorldConfig& w) {
   // The robot's half width: narrower gaps cannot be passed whatever the heading.
   const Reachability reach = reachability(w, 0.5 * fp.width);
   if (!reach.start_free)
-    r.fail("start", "outside the room, or closer to a wall or obstacle than the robot's half "
-                    "width (" + Reader::text(0.5 * fp.width) + " m)");
+    r.fail("start",
+           "outside the room, or closer to a wall or obstacle than the robot's half "
+           "width (" +
+               Reader::text(0.5 * fp.width) + " m)");
   if (!reach.enclosed)
-    r.fail("start", "outside the room, or the walls do not close it: the robot can drive out "
-                    "of the world");
+    r.fail("start",
+           "outside the room, or the walls do not close it: the robot can drive out "
+           "of the world");
   for (size_t i = 0; i < w.targets.size(); ++i) {
     if (!reach.target_reachable[i])
       r.fail(Reader::index("targets", i) + ".center",
