@@ -89,6 +89,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_sensors.cpp
     test/test_camera.cpp
     test/test_world_file.cpp
+    test/test_shared_facts.cpp
     test/test_solvability.cpp
     test/test_validate.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)

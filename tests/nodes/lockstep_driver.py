@@ -12,6 +12,7 @@ it finishes track.yaml in 400 ticks without a collision.
 """
 import collections
 import math
+import os
 import time
 
 import rospy
@@ -26,8 +27,13 @@ from ekf_dqn_learning_ros.conversions import stamp_ns, yaw_of
 from ekf_dqn_msgs.msg import MissionStatus, StatePrediction
 from ekf_dqn_msgs.srv import ResetEpisode
 
-# (w_l, w_r) rad/s: forward, turn right, turn left (paper Section 4.1), on the P3-DX drive.
-PAPER_ACTIONS = ActionSet(((3.0, 3.0), (1.5, 1.0), (1.0, 1.5)))
+# (w_l, w_r) rad/s: forward, turn right, turn left (paper Section 4.1), on the P3-DX drive
+# of config/robot.yaml (the simulator's).
+with open(os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', 'config',
+                       'robot.yaml')) as _robot_file:
+    _ROBOT = yaml.safe_load(_robot_file)['robot']
+PAPER_ACTIONS = ActionSet(((3.0, 3.0), (1.5, 1.0), (1.0, 1.5)), _ROBOT['wheel_radius'],
+                          _ROBOT['wheel_separation'])
 
 SIM_TOPICS = collections.OrderedDict([
     ('gps/fix', NavSatFix), ('imu/data', Imu), ('wheel_odom', Odometry),

@@ -7,14 +7,21 @@ a few dozen episodes.
 """
 
 import math
+import os
 
 import numpy as np
+import yaml
 
 from ekf_dqn_learning.actions import ActionSet
 from ekf_dqn_learning.env import MissionEnv
 from ekf_dqn_learning.observation import (TERM_COLLISION, TERM_NONE, TERM_PERSON, TERM_SUCCESS,
                                           TERM_TIMEOUT, MissionState, Observation,
                                           PredictedState)
+
+# The drive of config/robot.yaml, as learner_node gets it (~robot).
+with open(os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', '..', 'config',
+                       'robot.yaml')) as _robot_file:
+    ROBOT = yaml.safe_load(_robot_file)['robot']
 
 
 class _Mission:
@@ -75,7 +82,8 @@ class PointRobotWorld(MissionEnv):
                  max_steps=60, horizons=2, gps_sigma=0.05, odom_sigma=0.01, imu_sigma=0.01,
                  reward_fn=None):
         super().__init__(reward_fn)
-        self.actions = actions or ActionSet([[3.0, 3.0], [1.5, 1.0], [1.0, 1.5]])
+        self.actions = actions or ActionSet([[3.0, 3.0], [1.5, 1.0], [1.0, 1.5]],
+                                            ROBOT['wheel_radius'], ROBOT['wheel_separation'])
         self.bounds = (half_width - robot_radius, half_height - robot_radius)
         self.start_pose = tuple(map(float, start))
         self.mission = _Mission(targets, target_radius, max_steps)

@@ -2,9 +2,13 @@
 
 
 class ActionSet:
-    """Action index -> (w_l, w_r) in rad/s -> (v, omega) of a differential drive."""
+    """Action index -> (w_l, w_r) in rad/s -> (v, omega) of a differential drive.
 
-    def __init__(self, wheel_speeds, wheel_radius=0.0975, wheel_separation=0.331):
+    The drive's geometry has no default here: it is config/robot.yaml's (learner_node loads
+    it as ~robot), the file the simulator inverts the twist with.
+    """
+
+    def __init__(self, wheel_speeds, wheel_radius, wheel_separation):
         self.wheel_speeds = [(float(left), float(right)) for left, right in wheel_speeds]
         if not self.wheel_speeds:
             raise ValueError('the action set is empty')

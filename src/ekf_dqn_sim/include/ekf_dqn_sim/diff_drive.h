@@ -7,6 +7,8 @@
 
 namespace ekf_dqn_sim {
 
+// config/robot.yaml is the source: simulator_node requires every key from it. These defaults
+// serve ROS-free tools and tests; test SharedFacts keeps them equal to the file.
 struct RobotParams {
   double wheel_radius = 0.0975;
   double wheel_separation = 0.331;

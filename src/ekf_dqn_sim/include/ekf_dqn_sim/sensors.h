@@ -23,8 +23,9 @@ struct GpsConfig {
   double sigma_horizontal = 0.25;  // m, per axis (east, north)
   double sigma_vertical = 0.5;     // m
   double bias_east = 0.0, bias_north = 0.0;
-  double dropout = 0.0;             // probability a due fix is not published
-  double datum_latitude = 40.4168;  // deg, map origin
+  double dropout = 0.0;  // probability a due fix is not published
+  // Map origin; config/datum.yaml is the source (required by simulator_node, test SharedFacts).
+  double datum_latitude = 40.4168;  // deg
   double datum_longitude = -3.7038;
   double datum_altitude = 650.0;  // m
   double antenna_height = 0.5;    // m above base_link (gps_link)
