@@ -104,7 +104,7 @@ class LockstepDriver:
         self._assembler.add(topic, stamp, msg)
 
     def _on_status(self, msg):
-        self._assembler.add_status(stamp_ns(msg.header.stamp), msg, msg.sensors)
+        self._assembler.add_status(stamp_ns(msg.header.stamp), msg, msg.sensors, msg.tick)
 
     def connect(self, timeout=30.0):
         """Waits for sim/reset and for every topic we need to be connected."""
