@@ -36,7 +36,9 @@ class EkfWithSim(unittest.TestCase):
     def setUpClass(cls):
         cls.gps_sigma = rospy.get_param('/simulator/gps/sigma_horizontal')
         cls.horizon = rospy.get_param('/ekf/prediction/horizon')
-        cls.period = rospy.get_param('/ekf/prediction/period')
+        # The stack gives the EKF the simulator's tick by name: one value for both.
+        assert rospy.get_param('/ekf/prediction/period') == 'simulator/control_period'
+        cls.period = rospy.get_param('/simulator/control_period')
         targets = load_targets(rospy.get_param('/simulator/world_file'))
         cls.driver = LockstepDriver(with_ekf=True)
         cls.driver.connect()
