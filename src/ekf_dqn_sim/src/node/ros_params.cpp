@@ -76,6 +76,7 @@ SimConfig loadSimConfig(StrictParams& p) {
   p.get("start_sigma_xy", c.start_sigma_xy);
   p.get("start_sigma_theta", c.start_sigma_theta);
   p.get("initialpose_noise", c.initialpose_noise);
+  p.get("people_yield", c.people_yield);
 
   // The robot is config/robot.yaml's, shared with the EKF and the learner: no default.
   const std::pair<const char*, double*> robot[] = {
