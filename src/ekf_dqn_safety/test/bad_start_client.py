@@ -69,7 +69,7 @@ class BadStart(unittest.TestCase):
         self.expect_fatal('rgb_only', {'model': model_yaml(onnx)}, 'does not take a 1x4x60x80')
 
     def test_misspelled_parameter(self):
-        self.expect_fatal('typo', {'model': MODEL, 'treshold': 0.4}, 'unknown parameter(s)')
+        self.expect_fatal('typo', {'model': MODEL, 'treshold': 0.4}, 'unknown parameter')
 
     def test_wrong_type_and_range(self):
         self.expect_fatal('type', {'model': MODEL, 'clear_frames': 2.5}, 'must be an int')
