@@ -56,8 +56,11 @@ class SafetyGate(unittest.TestCase):
         cls.expect = rospy.get_param('~expect')
         cls.relay_ticks = rospy.get_param('~relay_ticks', 3)
         cls.status, cls.cmd, cls.safety = Stamped(), Stamped(), Stamped()
-        cls.boot = None     # stamp of the tick 0 the simulator sends before any reset
-        cls.relayed = set()
+        # Frames stamped from here on are not relayed (set once the episode's tick 0 is known;
+        # until then everything is, including the tick the simulator sends before any reset,
+        # which nobody answers).
+        cls.cutoff = None
+        cls.period_ns = int(round(rospy.get_param('/simulator/control_period') * 1e9))
         cls.subs = [rospy.Subscriber('mission/status', MissionStatus, cls.status.add),
                     rospy.Subscriber('cmd_vel', TwistStamped, cls.cmd.add),
                     rospy.Subscriber('safety/status', SafetyStatus, cls.safety.add)]
@@ -73,22 +76,19 @@ class SafetyGate(unittest.TestCase):
         pubs = [cls.nav] + list(getattr(cls, 'relay_pubs', {}).values())
         while any(p.get_num_connections() < 1 for p in pubs) and time.monotonic() < deadline:
             time.sleep(0.05)
-        cls.boot = cls.status.wait(lambda m: min(m, default=None), 30)
         time.sleep(0.5)  # every subscriber's link is up before the episode starts
         cls.stamps, cls.sent = cls.drive()
 
     @classmethod
     def relay(cls, msg, topic):
-        stamp = msg.header.stamp.to_nsec()
-        if cls.boot is None or stamp <= cls.boot:
-            return
-        if stamp in cls.relayed or len(cls.relayed) < cls.relay_ticks:
-            cls.relayed.add(stamp)
+        if cls.cutoff is None or msg.header.stamp.to_nsec() < cls.cutoff:
             cls.relay_pubs[topic].publish(msg)
 
     @classmethod
     def drive(cls):
         resp = rospy.ServiceProxy('sim/reset', ResetEpisode)(seed=1, randomize_start=False)
+        # Commands wait for their frame, so no frame past the cut-off exists yet.
+        cls.cutoff = resp.stamp.to_nsec() + cls.relay_ticks * cls.period_ns
         stamps, sent = [], []
         after = resp.stamp.to_nsec() - 1
         for _ in range(TICKS):
