@@ -4,13 +4,8 @@
 #   make bench                    all of them, the 150-episode training run included
 #   BENCH_EPISODES=20 make bench  a shorter training run
 set -euo pipefail
-cd "$(dirname "$0")/.."
-export PATH="/usr/bin:$PATH"
-# catkin's setup scripts read unset variables.
-set +u
-# shellcheck disable=SC1091
-source catkin_ws/devel/setup.bash
-set -u
+# shellcheck source=scripts/ros_env.sh
+source "$(dirname "$0")/ros_env.sh"
 lib=catkin_ws/devel/lib
 out=$(mktemp -d)
 status=0

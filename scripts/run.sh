@@ -11,13 +11,8 @@
 # node ended), 130 after Ctrl-C, else 1 with the failed node's error as the last lines.
 # RUNS_ROOT (default runs) and WORLD (a world file) are read from the environment.
 set -euo pipefail
-cd "$(dirname "$0")/.."
-export PATH="/usr/bin:$PATH"
-# catkin's setup scripts read unset variables.
-set +u
-# shellcheck disable=SC1091
-source catkin_ws/devel/setup.bash
-set -u
+# shellcheck source=scripts/ros_env.sh
+source "$(dirname "$0")/ros_env.sh"
 
 algo="${ALGO:-ekf_dqn_p1}"
 # The paper's configurations run on the paper's 0.1 s tick, every other one on the default.

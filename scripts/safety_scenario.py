@@ -17,6 +17,8 @@ import os
 import subprocess
 import sys
 
+import yaml
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'scripts'))
@@ -28,6 +30,9 @@ from ekf_dqn_learning import safety_report  # noqa: E402
 from ekf_dqn_learning.launch_outcome import explain_log  # noqa: E402
 
 WORLD = os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')
+# The policy's task (navigation.launch's default): its control tick dates the trajectories.
+with open(os.path.join(ROOT, 'config', 'tasks', 'default', 'simulator.yaml')) as _task:
+    TICK = float(yaml.safe_load(_task)['control_period'])
 # How the world's walkers treat a robot in their way (sim.yaml people_yield).
 PEOPLE = {'blind': 'false', 'yielding': 'true'}
 PEOPLE_TITLES = {
@@ -153,7 +158,7 @@ def main():
         text += '\n## %s\n\n%s\n' % (title, summary)
         if people == 'blind':
             hits = {c: breakdown(os.path.join(args.runs_root, args.name, people, c), WORLD,
-                                 0.5) for c in safety_report.CONDITIONS}
+                                 TICK) for c in safety_report.CONDITIONS}
             text += ('\nWhere the robot met the walker that ended the episode (nearest walker '
                      'at the last tick; "front" = within the camera\'s half field of view, '
                      '`scripts/person_hits.py`):\n\n%s\n' % table(hits))

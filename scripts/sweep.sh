@@ -3,12 +3,8 @@
 # its report. Rerunning after an interruption reruns only the unfinished runs.
 #   scripts/sweep.sh SPEC N REPORT_SCRIPT
 set -euo pipefail
-cd "$(dirname "$0")/.."
-export PATH="/usr/bin:$PATH"
-set +u
-# shellcheck disable=SC1091
-source catkin_ws/devel/setup.bash
-set -u
+# shellcheck source=scripts/ros_env.sh
+source "$(dirname "$0")/ros_env.sh"
 spec="$1" jobs="$2" report="$3"
 /usr/bin/python3 scripts/experiments.py "$spec" --jobs "$jobs"
 /usr/bin/python3 "scripts/$report" "$spec"

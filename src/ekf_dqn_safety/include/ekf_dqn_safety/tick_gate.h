@@ -61,8 +61,8 @@ class TickGate {
     }
     return out;
   }
+  // A new episode restarts nothing here: the simulator's stamps only grow.
   std::size_t pending() const { return ticks_.size(); }
-  // A new episode in the simulator restarts nothing here: stamps only grow.
 
  private:
   struct Tick {

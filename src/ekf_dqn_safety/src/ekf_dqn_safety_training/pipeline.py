@@ -129,9 +129,7 @@ def evaluate_only(cfg, root, work, out_dir, binary, log, command):
 
 
 def run(cfg, root, work, out_dir, binary, resume, log, command):
-    import torch
-
-    from .trainer import Trainer, predict
+    from .trainer import Trainer  # imports torch: only when training
 
     check_config(cfg)
     t0 = time.time()
@@ -150,12 +148,10 @@ def run(cfg, root, work, out_dir, binary, resume, log, command):
     onnx_path = os.path.join(out_dir, 'person_near.onnx')
     h, w = x_val.shape[2:]
     export.export_onnx(net, onnx_path, h, w)
-    worst, _ = export.parity(net, onnx_path, x_val[:64])
+    worst, ref = export.parity(net, onnx_path, x_val[:64])
     if worst > PARITY_TOLERANCE:
         raise PipelineError('OpenCV and PyTorch differ by %.2e (> %.0e)' % (
             worst, PARITY_TOLERANCE))
-    with torch.no_grad():
-        ref = np.stack([1 - predict(net, x_val[:64]), predict(net, x_val[:64])], axis=1)
     write_samples(out_dir, data['val'], x_val[:64], ref)
 
     held_out = {name: evaluate_opencv(onnx_path, ds, cfg['threshold'])
