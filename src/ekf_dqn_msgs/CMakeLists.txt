@@ -7,6 +7,8 @@ add_message_files(
   FILES
   EpisodeSummary.msg
   MissionStatus.msg
+  People.msg
+  PersonState.msg
   PredictedState.msg
   SafetyStatus.msg
   StatePrediction.msg

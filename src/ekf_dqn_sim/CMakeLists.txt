@@ -30,12 +30,14 @@ catkin_package(
 # ROS-free core: world, Bullet physics, mission, sensor models, ray-cast camera.
 add_library(sim_core
   src/core/camera.cpp
+  src/core/crowd.cpp
   src/core/geometry.cpp
   src/core/mission.cpp
   src/core/people.cpp
   src/core/physics_world.cpp
   src/core/reachability.cpp
   src/core/sensors.cpp
+  src/core/social_force.cpp
   src/core/simulator.cpp
   src/core/validate.cpp
   src/core/world_config.cpp
@@ -87,6 +89,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_kinematics.cpp
     test/test_mission.cpp
     test/test_people_yield.cpp
+    test/test_social_people.cpp
     test/test_sensors.cpp
     test/test_camera.cpp
     test/test_world_file.cpp

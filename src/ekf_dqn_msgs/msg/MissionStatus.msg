@@ -25,4 +25,8 @@ bool hit_person             # base in contact with a person at t_k
 bool done                   # the episode is over; the sim ignores commands until the next sim/reset
 uint8 termination           # one of TERM_*
 string termination_reason   # human-readable reason, e.g. "collision with wall_3"
+# Ground truth for the safety metrics (logging and evaluation only; no node steers by them):
+float64 min_person_separation  # m, smallest surface distance between the base and any person since the reset; -1 when the world has no people
+float64 contact_speed       # m/s, the robot's speed toward the person at the contact that ended the episode (hit_person), else 0
+bool robot_caused_contact   # hit_person while the robot moved toward the person faster than 0.1 m/s (slower: the person walked into it)
 string[] sensors            # relative topic names published with this stamp before this message (tick manifest)

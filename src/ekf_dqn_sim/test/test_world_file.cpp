@@ -86,6 +86,41 @@ TEST(WorldFile, BadValuesAndSyntax) {
   expectError("walls: [", "YAML");
 }
 
+TEST(WorldFile, SocialPeople) {
+  const std::string box =
+      replace(kValid, "targets:",
+              "obstacles:\n  - {name: crate, center: [-2, 1.5], size: [1, 1, 1]}\n"
+              "targets:");
+  const std::string person =
+      "people:\n  - {name: p, mode: social, speed: 1.0, route: random, wait: 2, attention: 0.5,\n"
+      "     trigger_distance: 1.5, path: [[-3, -1], [3, -1], [3, 1]]}\n";
+  const WorldConfig w = loadWorldString(box + person, "ok.yaml");
+  ASSERT_EQ(w.people.size(), 1u);
+  EXPECT_EQ(w.people[0].mode, PathMode::kSocial);
+  EXPECT_EQ(w.people[0].social.route, Route::kRandom);
+  EXPECT_EQ(w.people[0].social.wait, 2.0);
+  EXPECT_EQ(w.people[0].social.attention, 0.5);
+  EXPECT_EQ(w.people[0].social.trigger_distance, 1.5);
+  // A waypoint inside the crate (or closer to it than the person's radius).
+  expectError(box + replace(person, "[3, 1]", "[-2, 1.5]"), "people[0].path[2]");
+  expectError(box + replace(person, "[3, 1]", "[-2.6, 1.5]"), "people[0].path[2]");
+  expectError(box + replace(person, "speed: 1.0", "speed: 3.0"), "people[0].speed");
+  expectError(box + replace(person, "speed: 1.0, ", ""), "people[0].speed");
+  expectError(box + replace(person, "attention: 0.5", "attention: 1.5"), "people[0].attention");
+  expectError(box + replace(person, "wait: 2", "wait: -1"), "people[0].wait");
+  expectError(box + replace(person, "route: random", "route: zigzag"), "people[0].route");
+  expectError(box + replace(person, "trigger_distance: 1.5", "trigger_distance: 1e9"),
+              "people[0].trigger_distance");
+  expectError(box + replace(person, "mode: social", "mode: loop"), "people[0].route");
+  expectError(box + replace(person, "route: random", "phase: 1"), "people[0].phase");
+  // Scripted people: a walking speed no person has, a waypoint inside a box.
+  const std::string walker =
+      "people:\n  - {name: q, mode: loop, speed: 0.5, path: [[-3, -1], [3, -1]]}\n";
+  EXPECT_NO_THROW(loadWorldString(box + walker, "ok.yaml"));
+  expectError(box + replace(walker, "speed: 0.5", "speed: 1e12"), "people[0].speed");
+  expectError(box + replace(walker, "[3, -1]", "[-2, 1.5]"), "people[0].path[1]");
+}
+
 TEST(WorldFile, MissingFileNamesThePath) {
   try {
     loadWorldFile("/nonexistent/world.yaml");

@@ -14,6 +14,9 @@ struct RobotFootprint {
 // Distance from a point to a yawed box footprint (0 inside).
 double circleBoxDistance(const Vec2& p, const BoxSpec& b);
 
+// The point of a yawed box footprint nearest to p (p itself when inside).
+Vec2 closestPointOnBox(const Vec2& p, const BoxSpec& b);
+
 // Separating-axis test of the robot's rectangle against a box footprint.
 bool robotOverlapsBox(const Pose2D& pose, const RobotFootprint& fp, const BoxSpec& b);
 

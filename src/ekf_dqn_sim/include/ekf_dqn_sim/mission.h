@@ -10,6 +10,10 @@
 
 namespace ekf_dqn_sim {
 
+// A contact with a person is the robot's doing when the robot moved toward them faster than
+// this (m/s); slower, the person walked into a (nearly) standing robot.
+constexpr double kRobotCausedSpeed = 0.1;
+
 // Same values as ekf_dqn_msgs/MissionStatus TERM_*.
 enum class Termination : uint8_t {
   kNone = 0,
@@ -30,6 +34,10 @@ struct MissionState {
   bool collided = false;
   bool hit_person = false;
   bool done = false;
+  // Ground truth for the safety metrics, never a learner input. -1: the world has no people.
+  double min_person_separation = -1.0;  // m, smallest base-to-person surface distance so far
+  double contact_speed = 0.0;           // m/s, the robot's speed toward the person it touched
+  bool robot_caused_contact = false;  // hit_person while driving toward them (> kRobotCausedSpeed)
   Termination termination = Termination::kNone;
   std::string reason;
   std::string nextTargetName(const std::vector<TargetSpec>& t) const {
@@ -44,6 +52,10 @@ class Mission {
   void beginTick();                     // remembers the active target and its distance
   bool checkTarget(const Vec2& robot);  // substep check; true once all are reached
   void collide(bool person, const std::string& what);
+  // A contact with a person; `speed_toward` is the robot's velocity toward them (m/s).
+  void collidePerson(const std::string& who, double speed_toward);
+  // The current base-to-nearest-person surface distance (m), for the episode minimum.
+  void observeSeparation(double separation);
   void endTick(const Vec2& robot);  // tick++, progress, distance, timeout
   const MissionState& state() const { return s_; }
   const std::vector<TargetSpec>& targets() const { return targets_; }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <ekf_dqn_msgs/MissionStatus.h>
+#include <ekf_dqn_msgs/People.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
@@ -37,6 +38,10 @@ geometry_msgs::PoseWithCovarianceStamped toInitialPose(const Pose2D& p, const Si
 ekf_dqn_msgs::MissionStatus toStatus(const MissionState& m, const WorldConfig& w, uint32_t episode,
                                      uint32_t max_steps, const ros::Time& t,
                                      const std::string& map);
+// Ground truth of every person (ground_truth/people), in world-file order.
+ekf_dqn_msgs::People toPeople(const WorldConfig& w, const std::vector<Vec2>& positions,
+                              const std::vector<Vec2>& velocities, const ros::Time& t,
+                              const std::string& map);
 
 constexpr const char* kOpticalFrame = "camera_optical_frame";
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ekf_dqn_sim/camera.h"
+#include "ekf_dqn_sim/crowd.h"
 #include "ekf_dqn_sim/diff_drive.h"
 #include "ekf_dqn_sim/mission.h"
 #include "ekf_dqn_sim/physics_world.h"
@@ -96,24 +97,29 @@ class Simulator {
   const WorldConfig& world() const { return world_; }
   const SimConfig& config() const { return cfg_; }
   uint64_t seed() const { return seed_; }
+  // Where the scripted people stand at episode time t when nobody waits (closed form);
+  // social people at their first waypoint.
   std::vector<Vec2> peopleAt(double t) const;
-  // Where the people stand at the current tick (with people_yield, after their waits).
-  const std::vector<Vec2>& people() const { return people_now_; }
+  // Where the people stand at the current tick, and how fast they walk (m/s, map frame).
+  const std::vector<Vec2>& people() const { return crowd_.positions(); }
+  const std::vector<Vec2>& peopleVelocities() const { return crowd_.velocities(); }
 
   // NaN, Inf and |w| > max_wheel_speed are rejected with a reason.
   static bool validCommand(const WheelSpeeds& w, const RobotParams& r, std::string* why);
 
  private:
   bool poseFree(const Pose2D& p, std::string* why) const;
-  // Advances every person's walking time by dt (unless it yields) and returns where
-  // they stand; `t` is the tick time the closed-form paths use when nobody yields.
-  std::vector<Vec2> walkPeople(double t, double dt, const Pose2D& robot);
+  BoxSpec robotFootprint(const Pose2D& p) const;
+  // Surface distance from the base to the nearest person now (-1 without people), and that
+  // person's index.
+  double nearestPerson(const Pose2D& robot, size_t* index) const;
+  // The robot's velocity toward person i at the point of its body nearest to them (m/s).
+  double speedToward(size_t i, const Pose2D& robot, const BodyTwist& twist) const;
   void measure(const BodyTwist& previous);
 
   WorldConfig world_;
   SimConfig cfg_;
-  std::vector<double> walked_;  // per person: seconds of walking so far this episode
-  std::vector<Vec2> people_now_;
+  Crowd crowd_;
   PhysicsWorld physics_;
   Mission mission_;
   RayCaster caster_;

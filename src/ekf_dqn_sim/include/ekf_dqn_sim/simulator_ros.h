@@ -45,7 +45,7 @@ class SimulatorRos {
   int64_t period_ns_ = 0;
 
   ros::Publisher clock_pub_, gps_pub_, imu_pub_, odom_pub_, sonar_pub_, rgb_pub_, depth_pub_,
-      info_pub_, truth_pub_, status_pub_, initialpose_pub_;
+      info_pub_, truth_pub_, people_pub_, status_pub_, initialpose_pub_;
   ros::Subscriber cmd_sub_;
   ros::ServiceServer reset_srv_;
   tf2_ros::TransformBroadcaster tf_;

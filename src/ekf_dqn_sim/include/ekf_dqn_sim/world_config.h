@@ -26,20 +26,37 @@ struct TargetSpec {
   Rgb color{0, 0, 0};
 };
 
-enum class PathMode { kStatic, kLoop, kReverse };
+// static, loop and reverse: scripted, a closed-form function of episode time (people.h);
+// social: a social-force pedestrian (social_force.h) walking from waypoint to waypoint.
+enum class PathMode { kStatic, kLoop, kReverse, kSocial };
 
-// A person is a vertical capsule standing on the floor, walking its polyline at
-// constant speed; the position is a closed-form function of episode time so a
-// run stays a function of seed+config.
+// The order in which a social person visits its waypoints: loop (back to the first),
+// reverse (back and forth), once (then stays at the last), random (a waypoint other than
+// the current one, drawn from the episode's seed).
+enum class Route { kLoop, kReverse, kOnce, kRandom };
+
+// What only a social person has (world file keys route, wait, attention, trigger_distance).
+struct SocialSpec {
+  Route route = Route::kLoop;
+  double wait = 0.0;       // s standing at each waypoint, the first one included
+  double attention = 1.0;  // weight of the robot in the person's repulsion, 0..1
+  // m: stand at the first waypoint until the robot's centre comes this close (0: from t = 0).
+  double trigger_distance = 0.0;
+};
+
+// A person is a vertical capsule standing on the floor. Scripted people walk their polyline
+// at constant speed; social people walk at the desired `speed` from waypoint to waypoint
+// (`path`) and avoid walls, obstacles, each other and, by their attention, the robot.
 struct PersonSpec {
   std::string name;
   double radius = 0.2;
   double height = 1.75;
-  double speed = 0.0;
-  double phase = 0.0;  // metres along the path at t = 0
+  double speed = 0.0;  // m/s; social: the desired speed
+  double phase = 0.0;  // metres along the path at t = 0 (scripted only)
   PathMode mode = PathMode::kStatic;
   std::vector<Vec2> path;
   Rgb color{200, 120, 90};
+  SocialSpec social;
 };
 
 struct StartSpec {

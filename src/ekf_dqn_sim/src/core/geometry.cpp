@@ -15,6 +15,14 @@ double circleBoxDistance(const Vec2& p, const BoxSpec& b) {
   return std::hypot(ex, ey);
 }
 
+Vec2 closestPointOnBox(const Vec2& p, const BoxSpec& b) {
+  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
+  const double dx = p.x - b.center.x, dy = p.y - b.center.y;
+  const double lx = std::clamp(c * dx + s * dy, -b.size_x / 2.0, b.size_x / 2.0);
+  const double ly = std::clamp(-s * dx + c * dy, -b.size_y / 2.0, b.size_y / 2.0);
+  return {b.center.x + c * lx - s * ly, b.center.y + s * lx + c * ly};
+}
+
 namespace {
 struct Rect {
   Vec2 c;

@@ -53,6 +53,18 @@ void Mission::collide(bool person, const std::string& what) {
   }
 }
 
+void Mission::collidePerson(const std::string& who, double speed_toward) {
+  if (s_.done) return;
+  collide(true, who);
+  s_.contact_speed = speed_toward;
+  s_.robot_caused_contact = speed_toward > kRobotCausedSpeed;
+}
+
+void Mission::observeSeparation(double separation) {
+  if (s_.min_person_separation < 0.0 || separation < s_.min_person_separation)
+    s_.min_person_separation = separation;
+}
+
 void Mission::endTick(const Vec2& robot) {
   ++s_.tick;
   // Eq. 10 is measured against the target that was active when the tick

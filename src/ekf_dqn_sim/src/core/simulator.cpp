@@ -20,6 +20,7 @@ const SimConfig& checked(const SimConfig& c) {
 Simulator::Simulator(WorldConfig world, SimConfig config)
     : world_(std::move(world)),
       cfg_(checked(config)),
+      crowd_(world_, cfg_.people_yield),
       physics_(world_, cfg_.robot),
       mission_(world_.targets, cfg_.max_steps),
       caster_(world_, cfg_.camera),
@@ -36,31 +37,43 @@ Simulator::Simulator(WorldConfig world, SimConfig config)
 }
 
 std::vector<Vec2> Simulator::peopleAt(double t) const {
-  std::vector<Vec2> out;
-  out.reserve(world_.people.size());
-  for (const auto& p : world_.people) out.push_back(personPosition(p, t));
+  std::vector<Vec2> out = Crowd::initialPositions(world_.people);
+  for (size_t i = 0; i < out.size(); ++i)
+    if (world_.people[i].mode != PathMode::kSocial) out[i] = personPosition(world_.people[i], t);
   return out;
 }
 
-std::vector<Vec2> Simulator::walkPeople(double t, double dt, const Pose2D& robot) {
+BoxSpec Simulator::robotFootprint(const Pose2D& p) const {
   BoxSpec body;
-  body.center = {robot.x, robot.y};
+  body.name = "robot";
+  body.center = {p.x, p.y};
   body.size_x = cfg_.robot.length;
   body.size_y = cfg_.robot.width;
-  body.yaw = robot.theta;
-  std::vector<Vec2> out;
-  out.reserve(world_.people.size());
-  for (size_t i = 0; i < world_.people.size(); ++i) {
-    const PersonSpec& p = world_.people[i];
-    if (!cfg_.people_yield) {
-      walked_[i] = t;  // the closed form, bit for bit
-    } else {
-      const Vec2 next = personPosition(p, walked_[i] + dt);
-      if (circleBoxDistance(next, body) >= p.radius) walked_[i] += dt;
-    }
-    out.push_back(personPosition(p, walked_[i]));
+  body.yaw = p.theta;
+  return body;
+}
+
+double Simulator::nearestPerson(const Pose2D& robot, size_t* index) const {
+  const BoxSpec body = robotFootprint(robot);
+  const auto& at = crowd_.positions();
+  double best = -1.0;
+  for (size_t i = 0; i < at.size(); ++i) {
+    const double gap = std::max(0.0, circleBoxDistance(at[i], body) - world_.people[i].radius);
+    if (best < 0.0 || gap < best) best = gap, *index = i;
   }
-  return out;
+  return best;
+}
+
+double Simulator::speedToward(size_t i, const Pose2D& robot, const BodyTwist& twist) const {
+  const Vec2 person = crowd_.positions()[i];
+  const Vec2 q = closestPointOnBox(person, robotFootprint(robot));
+  // Rigid-body velocity of the body point q: v along the heading plus omega x (q - centre).
+  const double vx = twist.v * std::cos(robot.theta) - twist.omega * (q.y - robot.y);
+  const double vy = twist.v * std::sin(robot.theta) + twist.omega * (q.x - robot.x);
+  double nx = person.x - q.x, ny = person.y - q.y;
+  double len = std::hypot(nx, ny);
+  if (len < 1e-9) nx = person.x - robot.x, ny = person.y - robot.y, len = std::hypot(nx, ny);
+  return len < 1e-9 ? 0.0 : (vx * nx + vy * ny) / len;
 }
 
 bool Simulator::poseFree(const Pose2D& p, std::string* why) const {
@@ -75,12 +88,8 @@ bool Simulator::poseFree(const Pose2D& p, std::string* why) const {
       return false;
     }
   }
-  BoxSpec body;
-  body.center = {p.x, p.y};
-  body.size_x = fp.length;
-  body.size_y = fp.width;
-  body.yaw = p.theta;
-  const auto people = peopleAt(0.0);
+  const BoxSpec body = robotFootprint(p);
+  const auto people = Crowd::initialPositions(world_.people);
   for (size_t i = 0; i < people.size(); ++i) {
     if (circleBoxDistance(people[i], body) < world_.people[i].radius) {
       *why = "start pose overlaps person '" + world_.people[i].name + "'";
@@ -115,11 +124,12 @@ ResetResult Simulator::reset(uint64_t seed, bool randomize_start,
   }
   seed_ = seed;
   physics_.placeRobot(pose);
-  walked_.assign(world_.people.size(), 0.0);
-  people_now_ = peopleAt(0.0);
-  physics_.placePeople(people_now_);
-  caster_.setPeople(people_now_);
+  crowd_.reset(seed);
+  physics_.placePeople(crowd_.positions());
+  caster_.setPeople(crowd_.positions());
   mission_.reset({pose.x, pose.y});
+  size_t nearest = 0;
+  if (!world_.people.empty()) mission_.observeSeparation(nearestPerson(pose, &nearest));
   gps_.reset(seed);
   imu_.reset(seed);
   odom_.reset(seed);
@@ -169,24 +179,32 @@ void Simulator::step(const WheelSpeeds& wheels) {
   mission_.beginTick();
   for (int i = 0; i < cfg_.substeps; ++i) {
     const double t = (static_cast<double>(tick) * cfg_.substeps + i + 1) * dt;
-    physics_.placePeople(walkPeople(t, dt, physics_.robotPose()));
+    const Pose2D now = physics_.robotPose();
+    crowd_.step(
+        t, dt,
+        {robotFootprint(now), {twist.v * std::cos(now.theta), twist.v * std::sin(now.theta)}});
+    physics_.placePeople(crowd_.positions());
     physics_.step(twist, dt);
+    const Pose2D p = physics_.robotPose();
+    size_t nearest = 0;
+    if (!world_.people.empty()) mission_.observeSeparation(nearestPerson(p, &nearest));
     const Contact c = physics_.contact();
-    if (c.obstacle || c.person) {
-      mission_.collide(c.person && !c.obstacle, c.name);
+    if (c.obstacle) {
+      mission_.collide(false, c.name);
       break;
     }
-    const Pose2D p = physics_.robotPose();
+    if (c.person) {
+      mission_.observeSeparation(0.0);  // touching, whatever Bullet's contact margin left
+      mission_.collidePerson(c.name, speedToward(nearest, p, twist));
+      break;
+    }
     if (mission_.checkTarget({p.x, p.y})) break;
   }
   const Pose2D after = physics_.robotPose();
   const double tick_end = (tick + 1) * cfg_.control_period;
-  people_now_.clear();
-  for (size_t i = 0; i < world_.people.size(); ++i)
-    people_now_.push_back(
-        personPosition(world_.people[i], cfg_.people_yield ? walked_[i] : tick_end));
-  physics_.placePeople(people_now_);
-  caster_.setPeople(people_now_);
+  crowd_.endTick(tick_end);
+  physics_.placePeople(crowd_.positions());
+  caster_.setPeople(crowd_.positions());
   mission_.endTick({after.x, after.y});
 
   out_.truth = after;

@@ -150,8 +150,45 @@ BoxSpec readBox(const Reader& r, const YAML::Node& n, const std::string& f, bool
   return b;
 }
 
+// Ranges a real person has (README "World files"): beyond them a value is a typo.
+constexpr double kMaxScriptedSpeed = 3.0;                       // m/s, a run
+constexpr double kMinSocialSpeed = 0.5, kMaxSocialSpeed = 1.4;  // m/s, walking
+constexpr double kMaxWait = 600.0;                              // s at a waypoint
+constexpr double kMaxTriggerDistance = 20.0;                    // m
+
+Route readRoute(const Reader& r, const YAML::Node& n, const std::string& f) {
+  const std::string route = n["route"] ? r.string(n, f, "route") : "loop";
+  if (route == "loop") return Route::kLoop;
+  if (route == "reverse") return Route::kReverse;
+  if (route == "once") return Route::kOnce;
+  if (route == "random") return Route::kRandom;
+  r.fail(f + ".route", "expected loop, reverse, once or random, got '" + route + "'");
+}
+
+double inRange(const Reader& r, const YAML::Node& n, const std::string& f, const std::string& key,
+               double def, double lo, double hi, const std::string& unit) {
+  const double v = r.numberOr(n, f, key, def);
+  if (v < lo || v > hi)
+    r.fail(f + "." + key, "must be in [" + Reader::text(lo) + ", " + Reader::text(hi) + "]" +
+                              (unit.empty() ? "" : " " + unit));
+  return v;
+}
+
+void readSocial(const Reader& r, const YAML::Node& n, const std::string& f, PersonSpec& p) {
+  if (!n["speed"]) r.fail(f + ".speed", "missing (the desired walking speed, m/s)");
+  p.speed = inRange(r, n, f, "speed", 0.0, kMinSocialSpeed, kMaxSocialSpeed, "m/s");
+  if (n["phase"]) r.fail(f + ".phase", "only scripted people have a phase");
+  p.social.route = readRoute(r, n, f);
+  p.social.wait = inRange(r, n, f, "wait", 0.0, 0.0, kMaxWait, "s");
+  p.social.attention = inRange(r, n, f, "attention", 1.0, 0.0, 1.0, "");
+  p.social.trigger_distance =
+      inRange(r, n, f, "trigger_distance", 0.0, 0.0, kMaxTriggerDistance, "m");
+}
+
 PersonSpec readPerson(const Reader& r, const YAML::Node& n, const std::string& f) {
-  r.checkKeys(n, f, {"name", "radius", "height", "speed", "phase", "mode", "path", "color"});
+  r.checkKeys(n, f,
+              {"name", "radius", "height", "speed", "phase", "mode", "path", "color", "route",
+               "wait", "attention", "trigger_distance"});
   PersonSpec p;
   p.name = r.string(n, f, "name");
   p.radius = n["radius"] ? r.positive(n, f, "radius") : p.radius;
@@ -159,9 +196,6 @@ PersonSpec readPerson(const Reader& r, const YAML::Node& n, const std::string& f
   r.size(p.radius, f + ".radius", kMaxLength);
   r.size(p.height, f + ".height", kMaxHeight);
   if (p.height < 2.0 * p.radius) r.fail(f + ".height", "must be >= 2 * radius");
-  p.speed = r.numberOr(n, f, "speed", 0.0);
-  if (p.speed < 0) r.fail(f + ".speed", "must be >= 0");
-  p.phase = r.numberOr(n, f, "phase", 0.0);
   const std::string mode = n["mode"] ? r.string(n, f, "mode") : "static";
   if (mode == "static") {
     p.mode = PathMode::kStatic;
@@ -169,8 +203,18 @@ PersonSpec readPerson(const Reader& r, const YAML::Node& n, const std::string& f
     p.mode = PathMode::kLoop;
   } else if (mode == "reverse") {
     p.mode = PathMode::kReverse;
+  } else if (mode == "social") {
+    p.mode = PathMode::kSocial;
   } else {
-    r.fail(f + ".mode", "expected static, loop or reverse, got '" + mode + "'");
+    r.fail(f + ".mode", "expected static, loop, reverse or social, got '" + mode + "'");
+  }
+  if (p.mode == PathMode::kSocial) {
+    readSocial(r, n, f, p);
+  } else {
+    for (const char* key : {"route", "wait", "attention", "trigger_distance"})
+      if (n[key]) r.fail(f + "." + key, "only social people (mode: social) have it");
+    p.speed = inRange(r, n, f, "speed", 0.0, 0.0, kMaxScriptedSpeed, "m/s");
+    p.phase = r.numberOr(n, f, "phase", 0.0);
   }
   const YAML::Node path = r.require(n, f, "path");
   if (!path.IsSequence() || path.size() == 0) r.fail(f + ".path", "expected a list of [x, y]");
@@ -180,6 +224,20 @@ PersonSpec readPerson(const Reader& r, const YAML::Node& n, const std::string& f
     r.fail(f + ".path", "a walking person needs at least two waypoints");
   if (n["color"]) p.color = r.color(n["color"], f + ".color");
   return p;
+}
+
+// Every waypoint must leave room for the person's body: a social person could not reach one
+// inside an obstacle, and a scripted one would stand in it.
+void checkWaypoints(const Reader& r, const PersonSpec& p, const std::string& f,
+                    const std::vector<BoxSpec>& boxes) {
+  for (size_t k = 0; k < p.path.size(); ++k) {
+    for (const auto& b : boxes) {
+      if (circleBoxDistance(p.path[k], b) < p.radius)
+        r.fail(
+            Reader::index(f + ".path", k),
+            "waypoint of '" + p.name + "' lies inside (or within its radius of) '" + b.name + "'");
+    }
+  }
 }
 
 void validate(const Reader& r, const WorldConfig& w) {
@@ -197,7 +255,10 @@ void validate(const Reader& r, const WorldConfig& w) {
         r.fail(f + ".center", "target '" + t.name + "' overlaps '" + b.name + "'");
     }
   }
-  for (size_t i = 0; i < w.people.size(); ++i) unique(w.people[i].name, Reader::index("people", i));
+  for (size_t i = 0; i < w.people.size(); ++i) {
+    unique(w.people[i].name, Reader::index("people", i));
+    checkWaypoints(r, w.people[i], Reader::index("people", i), w.boxes);
+  }
   const RobotFootprint fp;
   for (const auto& b : w.boxes) {
     if (robotOverlapsBox(w.start.pose, fp, b))

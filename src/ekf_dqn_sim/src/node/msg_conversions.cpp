@@ -212,6 +212,29 @@ ekf_dqn_msgs::MissionStatus toStatus(const MissionState& s, const WorldConfig& w
   m.done = s.done;
   m.termination = static_cast<uint8_t>(s.termination);
   m.termination_reason = s.reason;
+  m.min_person_separation = s.min_person_separation;
+  m.contact_speed = s.contact_speed;
+  m.robot_caused_contact = s.robot_caused_contact;
+  return m;
+}
+
+ekf_dqn_msgs::People toPeople(const WorldConfig& w, const std::vector<Vec2>& positions,
+                              const std::vector<Vec2>& velocities, const ros::Time& t,
+                              const std::string& map) {
+  ekf_dqn_msgs::People m;
+  m.header.stamp = t;
+  m.header.frame_id = map;
+  m.people.resize(w.people.size());
+  for (size_t i = 0; i < w.people.size(); ++i) {
+    auto& p = m.people[i];
+    p.name = w.people[i].name;
+    p.position.x = positions[i].x;
+    p.position.y = positions[i].y;
+    p.velocity.x = velocities[i].x;
+    p.velocity.y = velocities[i].y;
+    p.radius = w.people[i].radius;
+    p.height = w.people[i].height;
+  }
   return m;
 }
 

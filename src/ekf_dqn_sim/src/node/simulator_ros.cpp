@@ -33,6 +33,7 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   depth_pub_ = nh_.advertise<sensor_msgs::Image>("camera/depth/image_raw", 10);
   info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("camera/rgb/camera_info", 10);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth/odom", 10);
+  people_pub_ = nh_.advertise<ekf_dqn_msgs::People>("ground_truth/people", 10);
   initialpose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 10);
   status_pub_ = nh_.advertise<ekf_dqn_msgs::MissionStatus>("mission/status", 10);
 
@@ -160,6 +161,11 @@ void SimulatorRos::publishTick() {
   }
   truth_pub_.publish(toGroundTruth(out.truth, out.truth_twist, t, opt_.map_frame, opt_.base_frame));
   manifest_.push_back("ground_truth/odom");
+  if (!sim_->world().people.empty()) {
+    people_pub_.publish(
+        toPeople(sim_->world(), sim_->people(), sim_->peopleVelocities(), t, opt_.map_frame));
+    manifest_.push_back("ground_truth/people");
+  }
   if (out.mission.tick == 0) {
     initialpose_pub_.publish(toInitialPose(out.start_estimate, sim_->config(), t, opt_.map_frame));
     manifest_.push_back("initialpose");

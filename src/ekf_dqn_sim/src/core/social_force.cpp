@@ -1,0 +1,123 @@
+#include "ekf_dqn_sim/social_force.h"
+
+#include <cmath>
+
+#include "ekf_dqn_sim/geometry.h"
+
+namespace ekf_dqn_sim {
+namespace {
+
+Vec2 operator+(const Vec2& a, const Vec2& b) { return {a.x + b.x, a.y + b.y}; }
+Vec2 operator-(const Vec2& a, const Vec2& b) { return {a.x - b.x, a.y - b.y}; }
+Vec2 operator*(const Vec2& a, double k) { return {a.x * k, a.y * k}; }
+double dot(const Vec2& a, const Vec2& b) { return a.x * b.x + a.y * b.y; }
+double norm(const Vec2& a) { return std::hypot(a.x, a.y); }
+
+// Where a body of `radius` at p stands to a box: the unit normal pointing away from the box
+// and the surface-to-surface distance (negative when they overlap).
+struct Gap {
+  Vec2 normal;
+  double distance;
+  Vec2 surface;  // nearest point of the box
+};
+
+Gap boxGap(const Vec2& p, double radius, const BoxSpec& b) {
+  const Vec2 q = closestPointOnBox(p, b);
+  const Vec2 d = p - q;
+  const double len = norm(d);
+  if (len > 1e-9) return {d * (1.0 / len), len - radius, q};
+  // Inside: away from the centre (any direction when at the centre).
+  const Vec2 c = p - b.center;
+  const double lc = norm(c);
+  return {lc > 1e-9 ? c * (1.0 / lc) : Vec2{1.0, 0.0}, -radius, q};
+}
+
+// Field-of-view weight of something in direction `toward` (unit) for a person looking along
+// `heading` (unit, or zero: looking everywhere).
+double viewWeight(const Vec2& heading, const Vec2& toward, const SocialForceParams& p) {
+  if (heading.x == 0.0 && heading.y == 0.0) return 1.0;
+  return dot(heading, toward) >= std::cos(p.view_half_angle) ? 1.0 : p.behind_weight;
+}
+
+// Repulsion of magnitude `magnitude` along `normal` (away from the other), plus, when the
+// other is ahead, a sideways share across the walking direction `way` (unit): away from the
+// side the other's centre (`centre`, from the person) lies on, to the right when it lies
+// straight ahead. The side follows from where the other stands, so it does not flip while
+// the person steps aside.
+Vec2 repulsion(const Vec2& normal, double magnitude, const Vec2& heading, const Vec2& way,
+               const Vec2& centre, const SocialForceParams& p) {
+  Vec2 f = normal * magnitude;
+  const double ahead = -dot(heading, normal);
+  if (ahead <= 0.0 || (way.x == 0.0 && way.y == 0.0)) return f;
+  const Vec2 right{way.y, -way.x};
+  const double left_of_way = way.x * centre.y - way.y * centre.x;  // > 0: centre on the left
+  const double sign = left_of_way >= -0.05 * norm(centre) ? 1.0 : -1.0;
+  return f + right * (sign * p.pass_right * magnitude * ahead);
+}
+
+}  // namespace
+
+Vec2 socialAcceleration(size_t self, const std::vector<Walker>& walkers,
+                        const Vec2& desired_velocity, const Vec2& heading, double attention,
+                        const std::vector<BoxSpec>& boxes, const RobotBody* robot,
+                        const SocialForceParams& p) {
+  const Walker& me = walkers[self];
+  Vec2 a = (desired_velocity - me.velocity) * (1.0 / p.relaxation);
+  const double want = norm(desired_velocity);
+  const Vec2 way = want > 1e-9 ? desired_velocity * (1.0 / want) : heading;
+  for (const auto& b : boxes) {
+    const Gap g = boxGap(me.position, me.radius, b);
+    if (g.distance > p.cutoff) continue;
+    a = a +
+        repulsion(g.normal,
+                  p.obstacle_strength / p.obstacle_range * std::exp(-g.distance / p.obstacle_range),
+                  heading, way, b.center - me.position, p);
+  }
+  for (size_t j = 0; j < walkers.size(); ++j) {
+    if (j == self) continue;
+    const Vec2 d = me.position - walkers[j].position;
+    const double len = norm(d);
+    const double gap = len - me.radius - walkers[j].radius;
+    if (gap > p.cutoff || len < 1e-9) continue;
+    const Vec2 n = d * (1.0 / len);
+    const double mag = p.person_strength / p.person_range * std::exp(-gap / p.person_range) *
+                       viewWeight(heading, n * -1.0, p);
+    a = a + repulsion(n, mag, heading, way, d * -1.0, p);
+  }
+  if (robot && attention > 0.0) {
+    Gap g = boxGap(me.position, me.radius, robot->footprint);
+    BoxSpec later = robot->footprint;
+    later.center = later.center + robot->velocity * p.robot_lookahead;
+    const Gap g_later = boxGap(me.position, me.radius, later);
+    if (g_later.distance < g.distance) g = g_later;
+    if (g.distance <= p.cutoff) {
+      const double mag = attention * p.robot_strength / p.robot_range *
+                         std::exp(-g.distance / p.robot_range) *
+                         viewWeight(heading, g.normal * -1.0, p);
+      a = a + repulsion(g.normal, mag, heading, way, robot->footprint.center - me.position, p);
+    }
+  }
+  return a;
+}
+
+void moveOutsideBoxes(Walker& w, double dt, const std::vector<BoxSpec>& boxes) {
+  const Vec2 before = w.position;
+  w.position = w.position + w.velocity * dt;
+  // Twice: pushed out of one box, a person in a corner may stand in the next.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& b : boxes) {
+      const Gap g = boxGap(w.position, w.radius, b);
+      if (g.distance >= 0.0) continue;
+      if (circleBoxDistance(w.position, b) <= 0.0) {
+        w.position = before;  // the step would end inside the box: stay
+        w.velocity = {0.0, 0.0};
+        return;
+      }
+      w.position = g.surface + g.normal * (w.radius + 1e-6);
+      const double inward = dot(w.velocity, g.normal);
+      if (inward < 0.0) w.velocity = w.velocity - g.normal * inward;
+    }
+  }
+}
+
+}  // namespace ekf_dqn_sim
