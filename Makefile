@@ -45,9 +45,11 @@ reproduce: build
 reproduce-paper: build
 	scripts/sweep.sh config/experiments/reproduce_paper.yaml $(N) reproduce_report.py
 
-# The paper's people scenario (Section 6.4): docs/results/safety_scenario.md.
+# The safety scenario suite (config/scenarios/, config/experiments/safety_suite.yaml): every
+# scenario with the safety node off and on, N graphs at a time, resumable:
+# docs/results/safety_suite.md.
 safety-scenario: build
-	source $(WS)/devel/setup.bash && /usr/bin/python3 scripts/safety_scenario.py
+	source $(WS)/devel/setup.bash && /usr/bin/python3 scripts/safety_suite.py --jobs "$(N)"
 
 bench: build
 	scripts/bench.sh

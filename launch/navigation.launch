@@ -76,7 +76,7 @@
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
         launch-prefix="bash -c 'mkdir -p $(arg bag_dir) &amp;&amp; exec &quot;$0&quot; &quot;$@&quot;'"
         args="-O $(arg bag_dir)/run.bag --lz4
-              /clock gps/fix imu/data wheel_odom sonar ground_truth/odom mission/status
+              /clock gps/fix imu/data wheel_odom sonar ground_truth/odom ground_truth/people mission/status
               initialpose ekf/odom ekf/prediction nav/cmd_vel cmd_vel safety/status learner/episode
               tf tf_static"/>
 </launch>

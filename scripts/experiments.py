@@ -90,26 +90,44 @@ def launch_command(job, todo, spec, port):
     return args
 
 
+class SweepTask:
+    """One (group, seed) of a spec as a pool task: what is left of it is read from its folder."""
+
+    def __init__(self, job, spec):
+        self.job, self.spec = job, spec
+        self.name, self.run_dir = job.name, job.run_dir
+        self.what = job_todo(job, spec.eval_episodes)
+
+    def command(self, port):
+        return launch_command(self.job, self.what, self.spec, port)
+
+    def left(self):
+        return job_todo(self.job, self.spec.eval_episodes)
+
+    def describe(self):
+        return describe(self.job)
+
+
 class Slot:
     """One ROS graph: started by start(), stopped (and its port released) by stop()."""
 
-    def __init__(self, job, todo, spec, first_port):
-        self.job, self.todo, self.spec = job, todo, spec
+    def __init__(self, task, first_port):
+        self.task = task
         self.port, self._port_lock = claim_port(first_port)
         self.proc = None
         self.log = None
         self.start_time = time.monotonic()
-        self.log_path = os.path.join(job.run_dir, 'launch.log')
-        self.ros_log_dir = os.path.join(job.run_dir, 'ros_log')
+        self.log_path = os.path.join(task.run_dir, 'launch.log')
+        self.ros_log_dir = os.path.join(task.run_dir, 'ros_log')
 
     def start(self):
-        os.makedirs(self.job.run_dir, exist_ok=True)
+        os.makedirs(self.task.run_dir, exist_ok=True)
         env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % self.port,
                    PATH='/usr/bin:' + os.environ.get('PATH', ''), ROS_LOG_DIR=self.ros_log_dir)
         self.log = open(self.log_path, 'a')
         self.start_time = time.monotonic()
         # Own process group: Ctrl-C of the sweep stops each graph through its roslaunch.
-        self.proc = subprocess.Popen(launch_command(self.job, self.todo, self.spec, self.port),
+        self.proc = subprocess.Popen(self.task.command(self.port),
                                      cwd=ROOT, env=env, stdout=self.log,
                                      stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                      start_new_session=True, preexec_fn=_default_sigint)
@@ -170,40 +188,49 @@ def run_sweep(spec, jobs, workers, first_port=FIRST_PORT):
     """Runs what is left of `jobs`, `workers` at a time.
 
     Returns (exit code, runs started, runs already finished before this pass)."""
-    todo = [(job, job_todo(job, spec.eval_episodes)) for job in jobs]
-    pending = [(job, what) for job, what in todo if what != DONE]
-    progress = Progress(len(todo), len(todo) - len(pending), workers)
+    return run_pool([SweepTask(job, spec) for job in jobs], workers,
+                    os.path.relpath(spec.path, ROOT), first_port)
+
+
+def run_pool(tasks, workers, title, first_port=FIRST_PORT):
+    """Runs the tasks whose `what` is not DONE, `workers` ROS graphs at a time. A task has
+    `name`, `run_dir`, `what` (what is left: DONE, or a word for the log), `command(port)`
+    (the roslaunch argv), `left()` (what is left after its graph exited) and `describe()`.
+
+    Returns (exit code, runs started, runs already finished before this pass)."""
+    pending = [t for t in tasks if t.what != DONE]
+    progress = Progress(len(tasks), len(tasks) - len(pending), workers)
     print('%s: %d runs, %d finished before, %d to do, %d at a time'
-          % (os.path.relpath(spec.path, ROOT), len(todo), len(todo) - len(pending),
-             len(pending), workers), flush=True)
+          % (title, len(tasks), len(tasks) - len(pending), len(pending), workers), flush=True)
     running, failed, started = [], [], 0
     previous = signal.signal(signal.SIGTERM, _sigterm_as_interrupt)
     code = 0
     try:
         while pending or running:
             while pending and len(running) < workers:
-                job, what = pending.pop(0)
-                slot = Slot(job, what, spec, first_port)
+                task = pending.pop(0)
+                slot = Slot(task, first_port)
                 running.append(slot)     # before it starts: an interrupt then still stops it
                 slot.start()
                 started += 1
-                print('  start %s (%s) on port %d' % (job.name, what, slot.port), flush=True)
+                print('  start %s (%s) on port %d' % (task.name, task.what, slot.port),
+                      flush=True)
             time.sleep(0.5)
             for slot in [s for s in running if s.poll() is not None]:
                 code_of_run = slot.poll()
                 slot.stop()
                 running.remove(slot)
-                left = job_todo(slot.job, spec.eval_episodes)
+                left = slot.task.left()
                 seconds = time.monotonic() - slot.start_time
                 if code_of_run == 0 and left == DONE:
                     progress.finished(seconds)
                     print('  done  %s in %s: %s [%s]' % (
-                        slot.job.name, format_duration(seconds), describe(slot.job),
+                        slot.task.name, format_duration(seconds), slot.task.describe(),
                         progress.line()), flush=True)
                 else:
-                    failed.append(slot.job)
+                    failed.append(slot.task)
                     print('  FAILED %s (exit %s, still to %s); %s:\n%s'
-                          % (slot.job.name, code_of_run, left, slot.log_path,
+                          % (slot.task.name, code_of_run, left, slot.log_path,
                              failure(slot.log_path)), flush=True)
     except KeyboardInterrupt:
         print('interrupted: stopping %d runs (each keeps its checkpoint; rerun to resume)'
@@ -222,7 +249,7 @@ def run_sweep(spec, jobs, workers, first_port=FIRST_PORT):
         signal.signal(signal.SIGTERM, previous)
     if code == 0 and failed:
         code = 1
-    return code, started, len(todo) - len(pending)
+    return code, started, len(tasks) - len(pending)
 
 
 def main(argv=None):

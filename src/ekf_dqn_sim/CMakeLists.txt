@@ -37,8 +37,8 @@ add_library(sim_core
   src/core/physics_world.cpp
   src/core/reachability.cpp
   src/core/sensors.cpp
-  src/core/social_force.cpp
   src/core/simulator.cpp
+  src/core/social_force.cpp
   src/core/validate.cpp
   src/core/world_config.cpp
 )

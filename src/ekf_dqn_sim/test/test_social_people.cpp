@@ -202,5 +202,22 @@ TEST(SocialPeople, StayOutOfWallsWhenPushed) {
   EXPECT_EQ(through, 6) << "not everybody got through the door";
 }
 
+TEST(SocialPeople, ARefusedRandomStartNamesTheWorldAndTheField) {
+  WorldConfig w = test::openWorld();
+  w.source = "blocked.yaml";
+  w.start.random_xy = 0.05;
+  Simulator sim(w, SimConfig{});
+  PersonSpec p;
+  p.name = "on_the_start";
+  p.path = {{0.0, 0.0}};
+  w.people.push_back(p);
+  Simulator blocked(w, SimConfig{});
+  const ResetResult r = blocked.reset(3, true);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("blocked.yaml"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("start.random_xy"), std::string::npos) << r.message;
+  EXPECT_TRUE(sim.reset(3, true).ok);
+}
+
 }  // namespace
 }  // namespace ekf_dqn_sim

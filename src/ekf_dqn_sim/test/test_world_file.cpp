@@ -121,6 +121,42 @@ TEST(WorldFile, SocialPeople) {
   expectError(box + replace(walker, "[3, -1]", "[-2, 1.5]"), "people[0].path[1]");
 }
 
+TEST(WorldFile, EveryRandomisedStartIsInTheRoomAndFree) {
+  // The room is 10 x 6 m: a 50 m box (or 2.9 m around a start at the origin) leaves it.
+  expectError(replace(kValid, "{x: 0, y: 0, theta: 0}", "{x: 0, y: 0, theta: 0, random_xy: 50}"),
+              "start.random_xy");
+  expectError(replace(kValid, "{x: 0, y: 0, theta: 0}", "{x: 0, y: 0, theta: 0, random_xy: 2.9}"),
+              "start.random_xy");
+  EXPECT_NO_THROW(loadWorldString(
+      replace(kValid, "{x: 0, y: 0, theta: 0}", "{x: 0, y: 0, theta: 0, random_xy: 2.0}"), "ok"));
+  // A box within reach of the randomised starts, and a heading range that turns the robot's
+  // corner into it.
+  const std::string crate = replace(kValid, "targets:",
+                                    "obstacles:\n  - {name: crate, center: [0, 0.9], size: [0.4, "
+                                    "0.4, 0.4]}\ntargets:");
+  EXPECT_NO_THROW(loadWorldString(crate, "ok"));
+  expectError(replace(crate, "{x: 0, y: 0, theta: 0}", "{x: 0, y: 0, theta: 0, random_xy: 0.6}"),
+              "start.random_xy");
+  // A person standing on the start (or within the randomised box) at t = 0.
+  const std::string person = "people:\n  - {name: man, mode: static, path: [[0.25, 0.0]]}\n";
+  expectError(std::string(kValid) + person, "people[0].path[0]");
+  expectError(replace(kValid, "{x: 0, y: 0, theta: 0}", "{x: 0, y: 0, theta: 0, random_xy: 0.5}") +
+                  replace(person, "[0.25, 0.0]", "[0.5, 0.5]"),
+              "people[0].path[0]");
+}
+
+TEST(WorldFile, ValuesNoRoomNeeds) {
+  expectError(
+      replace(kValid, "{x: 0, y: 0, theta: 0}", "{x: 0, y: 0, theta: 0, random_theta: 1e9}"),
+      "start.random_theta");
+  expectError(replace(kValid, "{x: 0, y: 0, theta: 0}", "{x: 0, y: 0, theta: 7}"), "start.theta");
+  expectError(replace(kValid, "name: w1,", "name: w1, yaw: 1e300,"), "walls[0].yaw");
+  expectError(replace(kValid, "color: [0, 200, 0]", "color: [0, 0.5, 0]"), "targets[0].color");
+  expectError(replace(kValid, "targets:\n",
+                      "targets:\n  - {name: twin, center: [2, 0.1], color: [1, 2, 3]}\n"),
+              "targets[1].center");
+}
+
 TEST(WorldFile, MissingFileNamesThePath) {
   try {
     loadWorldFile("/nonexistent/world.yaml");

@@ -52,5 +52,8 @@ class MissionEnv(Env):
             'timeout': mission.termination == TERM_TIMEOUT,
             'targets_reached': mission.targets_reached,
             'safety_braked': obs.safety_braked,
+            'min_person_separation': mission.min_person_separation,
+            'contact_speed': mission.contact_speed,
+            'robot_caused_contact': mission.robot_caused_contact,
         }
         return obs, self.reward_fn(mission), bool(mission.done), info

@@ -26,6 +26,10 @@ class EpisodeRecord:
     sim_s: float
     wall_s: float
     safety_braked_ticks: int = 0  # ticks whose command the safety node replaced by zero
+    # Ground truth from the simulator's last status of the episode (MissionStatus):
+    robot_caused_contact: bool = False  # ended on a person the robot drove into
+    contact_speed: float = 0.0          # m/s toward the person at that contact
+    min_person_separation: float = -1.0  # m, closest base-to-person gap; -1: no people
 
     @property
     def steps_per_s(self):

@@ -34,6 +34,10 @@ class MissionState:
     done: bool = False
     termination: int = TERM_NONE     # one of TERM_*
     termination_reason: str = ''
+    # Ground truth for the safety metrics, recorded per episode and never a feature:
+    min_person_separation: float = -1.0  # m, nearest base-to-person gap so far; -1: no people
+    contact_speed: float = 0.0           # m/s, the robot's speed toward the person it touched
+    robot_caused_contact: bool = False   # hit_person while driving toward them (> 0.1 m/s)
 
 
 @dataclass

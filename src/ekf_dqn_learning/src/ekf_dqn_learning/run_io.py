@@ -18,7 +18,8 @@ from .metrics import EpisodeRecord, json_safe
 
 CSV_COLUMNS = ('episode', 'steps', 'return', 'success', 'targets_reached', 'collision',
                'hit_person', 'timeout', 'safety_braked', 'safety_braked_ticks', 'epsilon',
-               'mean_loss', 'mean_q', 'sim_s', 'wall_s', 'steps_per_s')
+               'mean_loss', 'mean_q', 'sim_s', 'wall_s', 'steps_per_s', 'robot_caused_contact',
+               'contact_speed', 'min_person_separation')
 WALL_CLOCK_COLUMNS = ('wall_s', 'steps_per_s')
 CHECKPOINT_FORMAT = 1
 _CHECKPOINT_PATTERN = re.compile(r'checkpoint_(\d+)\.pt$')
@@ -32,7 +33,8 @@ def format_csv_row(record):
             int(record.safety_braked_ticks), repr(float(record.epsilon)),
             repr(float(record.mean_loss)), repr(float(record.mean_q)),
             repr(round(float(record.sim_s), 9)), '%.6f' % record.wall_s,
-            '%.3f' % record.steps_per_s]
+            '%.3f' % record.steps_per_s, int(record.robot_caused_contact),
+            repr(float(record.contact_speed)), repr(float(record.min_person_separation))]
 
 
 class EpisodeCsv:

@@ -309,7 +309,10 @@ class Trainer:
             timeout=bool(info.get('timeout', False)), epsilon=float(epsilon),
             mean_loss=mean_loss, mean_q=q_sum / steps if steps else float('nan'),
             sim_s=float(obs.stamp - sim_start), wall_s=time.perf_counter() - wall_start,
-            safety_braked_ticks=braked_ticks)
+            safety_braked_ticks=braked_ticks,
+            robot_caused_contact=bool(info.get('robot_caused_contact', False)),
+            contact_speed=float(info.get('contact_speed', 0.0)),
+            min_person_separation=float(info.get('min_person_separation', -1.0)))
 
     # --------------------------------------------------------------- evaluation
 

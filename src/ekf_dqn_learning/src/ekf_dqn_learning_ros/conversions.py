@@ -26,7 +26,9 @@ def mission_state(status):
         targets_reached=status.targets_reached, target_reached=status.target_reached,
         distance_to_target=status.distance_to_target, progress=status.progress,
         collided=status.collided, hit_person=status.hit_person, done=status.done,
-        termination=status.termination, termination_reason=status.termination_reason)
+        termination=status.termination, termination_reason=status.termination_reason,
+        min_person_separation=status.min_person_separation, contact_speed=status.contact_speed,
+        robot_caused_contact=status.robot_caused_contact)
 
 
 def predicted_states(prediction):

@@ -48,6 +48,7 @@ class Crowd {
 
   std::vector<PersonSpec> people_;
   std::vector<BoxSpec> boxes_;
+  std::vector<BoxShape> shapes_;
   bool people_yield_;
   SocialForceParams params_;
   std::vector<size_t> social_;      // indices of the social people

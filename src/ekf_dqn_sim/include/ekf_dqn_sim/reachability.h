@@ -14,6 +14,12 @@ struct Reachability {
   bool enclosed = false;               // the fill never reached the border: walls close the room
   std::vector<bool> target_reachable;  // per target: a reached cell lies within its radius
   std::size_t cells_reached = 0;
+  // The grid the fill ran on: whether the cell of p was reached from the start.
+  bool reachedAt(const Vec2& p) const;
+
+  std::vector<char> reached;
+  double x0 = 0.0, y0 = 0.0, resolution = 0.05;
+  long nx = 0, ny = 0;
 };
 
 // Cells of `resolution` m over the walls' bounding box plus a margin; a cell is free when its

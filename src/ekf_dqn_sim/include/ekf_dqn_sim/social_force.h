@@ -36,6 +36,16 @@ struct SocialForceParams {
   double cutoff = 3.0;            // m of surface distance beyond which nothing repels
 };
 
+// A box footprint with its rotation worked out once: the force asks for the nearest point of
+// every box for every person at every substep.
+struct BoxShape {
+  explicit BoxShape(const BoxSpec& b);
+  Vec2 closest(const Vec2& p) const;  // the footprint's point nearest to p (p when inside)
+  Vec2 center;
+  double c, s, hx, hy;
+  double bound;  // radius of the circle around the footprint
+};
+
 struct Walker {
   Vec2 position;
   Vec2 velocity;
@@ -48,16 +58,18 @@ struct RobotBody {
   Vec2 velocity;
 };
 
+std::vector<BoxShape> boxShapes(const std::vector<BoxSpec>& boxes);
+
 // Acceleration of walkers[self]: toward `desired_velocity` within the relaxation time, away
 // from every box, every other walker and (scaled by `attention`) the robot. `heading` is
 // the direction the person looks in (unit, or zero: looks everywhere).
 Vec2 socialAcceleration(size_t self, const std::vector<Walker>& walkers,
                         const Vec2& desired_velocity, const Vec2& heading, double attention,
-                        const std::vector<BoxSpec>& boxes, const RobotBody* robot,
+                        const std::vector<BoxShape>& boxes, const RobotBody* robot,
                         const SocialForceParams& p);
 
 // Moves a walker by its velocity over dt and takes it out of any box it would enter
 // (sliding along the face): people never walk through walls or obstacles.
-void moveOutsideBoxes(Walker& w, double dt, const std::vector<BoxSpec>& boxes);
+void moveOutsideBoxes(Walker& w, double dt, const std::vector<BoxShape>& boxes);
 
 }  // namespace ekf_dqn_sim

@@ -17,7 +17,11 @@ Vec2 unit(double x, double y) {
 }  // namespace
 
 Crowd::Crowd(const WorldConfig& world, bool people_yield, SocialForceParams params)
-    : people_(world.people), boxes_(world.boxes), people_yield_(people_yield), params_(params) {
+    : people_(world.people),
+      boxes_(world.boxes),
+      shapes_(boxShapes(world.boxes)),
+      people_yield_(people_yield),
+      params_(params) {
   for (size_t i = 0; i < people_.size(); ++i)
     if (people_[i].mode == PathMode::kSocial) social_.push_back(i);
   reset(0);
@@ -128,7 +132,7 @@ void Crowd::stepSocial(double dt, const RobotBody& robot) {
     const Vec2& v = walkers_[i].velocity;
     const Vec2 heading = std::hypot(v.x, v.y) > 0.05 ? unit(v.x, v.y) : unit(desired.x, desired.y);
     accel[k] = socialAcceleration(i, walkers_, desired, heading, people_[i].social.attention,
-                                  boxes_, &robot, params_);
+                                  shapes_, &robot, params_);
   }
   // Every force above saw the same instant; now everyone moves.
   for (size_t k = 0; k < social_.size(); ++k) {
@@ -138,7 +142,7 @@ void Crowd::stepSocial(double dt, const RobotBody& robot) {
     const double speed = std::hypot(w.velocity.x, w.velocity.y);
     const double top = params_.max_speed_factor * people_[i].speed;
     if (speed > top) w.velocity = {w.velocity.x * top / speed, w.velocity.y * top / speed};
-    moveOutsideBoxes(w, dt, boxes_);
+    moveOutsideBoxes(w, dt, shapes_);
     positions_[i] = w.position;
     velocities_[i] = w.velocity;
   }

@@ -9,8 +9,16 @@
 
 namespace ekf_dqn_sim {
 
+bool Reachability::reachedAt(const Vec2& p) const {
+  const long i = static_cast<long>(std::floor((p.x - x0) / resolution));
+  const long j = static_cast<long>(std::floor((p.y - y0) / resolution));
+  if (i < 0 || j < 0 || i >= nx || j >= ny) return false;
+  return reached[static_cast<std::size_t>(j * nx + i)] != 0;
+}
+
 Reachability reachability(const WorldConfig& w, double clearance, double resolution) {
   Reachability out;
+  out.resolution = resolution;
   out.target_reachable.assign(w.targets.size(), false);
   double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x;
   double hi_x = -lo_x, hi_y = -lo_x;
@@ -32,6 +40,7 @@ Reachability reachability(const WorldConfig& w, double clearance, double resolut
     return Vec2{x0 + (static_cast<double>(i) + 0.5) * resolution,
                 y0 + (static_cast<double>(j) + 0.5) * resolution};
   };
+  out.x0 = x0, out.y0 = y0, out.nx = nx, out.ny = ny;
   std::vector<char> blocked(static_cast<std::size_t>(nx * ny), 0);
   // Each box only marks the cells of its own inflated bounding square.
   for (const BoxSpec& b : w.boxes) {
@@ -52,7 +61,8 @@ Reachability reachability(const WorldConfig& w, double clearance, double resolut
   if (blocked[sj * nx + si]) return out;
   out.start_free = true;
   out.enclosed = true;
-  std::vector<char> seen(blocked.size(), 0);
+  std::vector<char>& seen = out.reached;
+  seen.assign(blocked.size(), 0);
   std::deque<long> queue{sj * nx + si};
   seen[sj * nx + si] = 1;
   while (!queue.empty()) {

@@ -118,7 +118,10 @@ ResetResult Simulator::reset(uint64_t seed, bool randomize_start,
       if (poseFree(p, &why)) pose = p, found = true;
     }
     if (!found) {
-      r.message = "no free randomised start pose in 100 draws";
+      r.message = "no free randomised start pose in 100 draws around (" + std::to_string(pose.x) +
+                  ", " + std::to_string(pose.y) + ") in " + world_.source +
+                  " (fields start.random_xy, start.random_theta; check it with "
+                  "rosrun ekf_dqn_sim check_world)";
       return r;
     }
   }

@@ -1,8 +1,7 @@
 #include "ekf_dqn_sim/social_force.h"
 
+#include <algorithm>
 #include <cmath>
-
-#include "ekf_dqn_sim/geometry.h"
 
 namespace ekf_dqn_sim {
 namespace {
@@ -11,7 +10,7 @@ Vec2 operator+(const Vec2& a, const Vec2& b) { return {a.x + b.x, a.y + b.y}; }
 Vec2 operator-(const Vec2& a, const Vec2& b) { return {a.x - b.x, a.y - b.y}; }
 Vec2 operator*(const Vec2& a, double k) { return {a.x * k, a.y * k}; }
 double dot(const Vec2& a, const Vec2& b) { return a.x * b.x + a.y * b.y; }
-double norm(const Vec2& a) { return std::hypot(a.x, a.y); }
+double norm(const Vec2& a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 
 // Where a body of `radius` at p stands to a box: the unit normal pointing away from the box
 // and the surface-to-surface distance (negative when they overlap).
@@ -21,8 +20,8 @@ struct Gap {
   Vec2 surface;  // nearest point of the box
 };
 
-Gap boxGap(const Vec2& p, double radius, const BoxSpec& b) {
-  const Vec2 q = closestPointOnBox(p, b);
+Gap boxGap(const Vec2& p, double radius, const BoxShape& b) {
+  const Vec2 q = b.closest(p);
   const Vec2 d = p - q;
   const double len = norm(d);
   if (len > 1e-9) return {d * (1.0 / len), len - radius, q};
@@ -55,17 +54,47 @@ Vec2 repulsion(const Vec2& normal, double magnitude, const Vec2& heading, const 
   return f + right * (sign * p.pass_right * magnitude * ahead);
 }
 
+// Cheaply true when the box cannot come within `reach` of a body at p.
+bool farFrom(const Vec2& p, double reach, const BoxShape& b) {
+  const double r = reach + b.bound;
+  const Vec2 d = p - b.center;
+  return d.x * d.x + d.y * d.y > r * r;
+}
+
 }  // namespace
+
+BoxShape::BoxShape(const BoxSpec& b)
+    : center(b.center),
+      c(std::cos(b.yaw)),
+      s(std::sin(b.yaw)),
+      hx(b.size_x / 2.0),
+      hy(b.size_y / 2.0),
+      bound(std::sqrt(hx * hx + hy * hy)) {}
+
+Vec2 BoxShape::closest(const Vec2& p) const {
+  const double dx = p.x - center.x, dy = p.y - center.y;
+  const double lx = std::clamp(c * dx + s * dy, -hx, hx);
+  const double ly = std::clamp(-s * dx + c * dy, -hy, hy);
+  return {center.x + c * lx - s * ly, center.y + s * lx + c * ly};
+}
+
+std::vector<BoxShape> boxShapes(const std::vector<BoxSpec>& boxes) {
+  std::vector<BoxShape> out;
+  out.reserve(boxes.size());
+  for (const auto& b : boxes) out.emplace_back(b);
+  return out;
+}
 
 Vec2 socialAcceleration(size_t self, const std::vector<Walker>& walkers,
                         const Vec2& desired_velocity, const Vec2& heading, double attention,
-                        const std::vector<BoxSpec>& boxes, const RobotBody* robot,
+                        const std::vector<BoxShape>& boxes, const RobotBody* robot,
                         const SocialForceParams& p) {
   const Walker& me = walkers[self];
   Vec2 a = (desired_velocity - me.velocity) * (1.0 / p.relaxation);
   const double want = norm(desired_velocity);
   const Vec2 way = want > 1e-9 ? desired_velocity * (1.0 / want) : heading;
   for (const auto& b : boxes) {
+    if (farFrom(me.position, me.radius + p.cutoff, b)) continue;
     const Gap g = boxGap(me.position, me.radius, b);
     if (g.distance > p.cutoff) continue;
     a = a +
@@ -76,17 +105,20 @@ Vec2 socialAcceleration(size_t self, const std::vector<Walker>& walkers,
   for (size_t j = 0; j < walkers.size(); ++j) {
     if (j == self) continue;
     const Vec2 d = me.position - walkers[j].position;
+    const double reach = p.cutoff + me.radius + walkers[j].radius;
+    if (d.x * d.x + d.y * d.y > reach * reach) continue;
     const double len = norm(d);
     const double gap = len - me.radius - walkers[j].radius;
-    if (gap > p.cutoff || len < 1e-9) continue;
+    if (len < 1e-9) continue;
     const Vec2 n = d * (1.0 / len);
     const double mag = p.person_strength / p.person_range * std::exp(-gap / p.person_range) *
                        viewWeight(heading, n * -1.0, p);
     a = a + repulsion(n, mag, heading, way, d * -1.0, p);
   }
   if (robot && attention > 0.0) {
-    Gap g = boxGap(me.position, me.radius, robot->footprint);
-    BoxSpec later = robot->footprint;
+    BoxShape now(robot->footprint);
+    Gap g = boxGap(me.position, me.radius, now);
+    BoxShape later = now;
     later.center = later.center + robot->velocity * p.robot_lookahead;
     const Gap g_later = boxGap(me.position, me.radius, later);
     if (g_later.distance < g.distance) g = g_later;
@@ -100,15 +132,17 @@ Vec2 socialAcceleration(size_t self, const std::vector<Walker>& walkers,
   return a;
 }
 
-void moveOutsideBoxes(Walker& w, double dt, const std::vector<BoxSpec>& boxes) {
+void moveOutsideBoxes(Walker& w, double dt, const std::vector<BoxShape>& boxes) {
   const Vec2 before = w.position;
   w.position = w.position + w.velocity * dt;
   // Twice: pushed out of one box, a person in a corner may stand in the next.
   for (int pass = 0; pass < 2; ++pass) {
     for (const auto& b : boxes) {
+      if (farFrom(w.position, w.radius, b)) continue;
       const Gap g = boxGap(w.position, w.radius, b);
       if (g.distance >= 0.0) continue;
-      if (circleBoxDistance(w.position, b) <= 0.0) {
+      const Vec2 inside = w.position - g.surface;
+      if (inside.x * inside.x + inside.y * inside.y < 1e-18) {
         w.position = before;  // the step would end inside the box: stay
         w.velocity = {0.0, 0.0};
         return;

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "ekf_dqn_sim/crowd.h"
 #include "ekf_dqn_sim/geometry.h"
 #include "ekf_dqn_sim/reachability.h"
 
@@ -16,9 +17,12 @@ namespace {
 
 // Sane bounds (README "World files"): a value beyond them is a typo, and would make the
 // reachability grid (0.05 m cells over the walls) absurdly large.
-constexpr double kMaxCoordinate = 100.0;  // m, |x| and |y| of every point
-constexpr double kMaxLength = 100.0;      // m, box side, target and person radius
-constexpr double kMaxHeight = 10.0;       // m, box and person height
+constexpr double kMaxCoordinate = 100.0;                    // m, |x| and |y| of every point
+constexpr double kMaxLength = 100.0;                        // m, box side, target and person radius
+constexpr double kMaxHeight = 10.0;                         // m, box and person height
+constexpr double kMaxAngle = 2.0 * 3.14159265358979323846;  // rad, |yaw| and |theta|
+constexpr double kMaxRandomXy = 10.0;  // m, half-width of the randomised start box
+constexpr double kPi = 3.14159265358979323846;
 
 // Carries the file name and the dotted field path so every error names both.
 class Reader {
@@ -113,7 +117,8 @@ class Reader {
     Rgb c{};
     for (int i = 0; i < 3; ++i) {
       const double v = number(n[i], field);
-      if (v < 0 || v > 255) fail(field, "colour components must be in 0..255");
+      if (v < 0 || v > 255 || v != std::floor(v))
+        fail(field, "colour components must be integers in 0..255 (not fractions)");
       c[i] = static_cast<uint8_t>(std::lround(v));
     }
     return c;
@@ -146,6 +151,7 @@ BoxSpec readBox(const Reader& r, const YAML::Node& n, const std::string& f, bool
   r.size(b.size_y, f + ".size[1]", kMaxLength);
   r.size(b.size_z, f + ".size[2]", kMaxHeight);
   b.yaw = r.numberOr(n, f, "yaw", 0.0);
+  if (std::abs(b.yaw) > kMaxAngle) r.fail(f + ".yaw", "must be within +-2 pi rad");
   b.color = n["color"] ? r.color(n["color"], f + ".color") : def_color;
   return b;
 }
@@ -240,6 +246,50 @@ void checkWaypoints(const Reader& r, const PersonSpec& p, const std::string& f,
   }
 }
 
+// Every start the reset can draw (the start +- random_xy in x and y, +- random_theta in
+// heading) must lie in the room, clear of every box and of every person standing there at
+// t = 0. Checked on a grid of 9 x 9 positions (the box's corners and edges included) and
+// 3 headings: a world that passes is one the simulator can reset into.
+void checkStartRegion(const Reader& r, const WorldConfig& w, const Reachability& reach) {
+  const int n = w.start.random_xy > 0.0 ? 9 : 1;
+  const int m = w.start.random_theta > 0.0 ? 3 : 1;
+  const RobotFootprint fp;
+  const std::vector<Vec2> people = Crowd::initialPositions(w.people);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < m; ++k) {
+        const auto offset = [](int idx, int count, double half) {
+          return count > 1 ? half * (2.0 * idx / (count - 1) - 1.0) : 0.0;
+        };
+        const Pose2D p{w.start.pose.x + offset(i, n, w.start.random_xy),
+                       w.start.pose.y + offset(j, n, w.start.random_xy),
+                       w.start.pose.theta + offset(k, m, w.start.random_theta)};
+        const std::string field =
+            n > 1 && (i != n / 2 || j != n / 2) ? "start.random_xy" : "start.random_theta";
+        const std::string where = "a randomised start (" + Reader::text(p.x) + ", " +
+                                  Reader::text(p.y) + ", " + Reader::text(p.theta) + ") ";
+        if (!reach.reachedAt({p.x, p.y}))
+          r.fail(field, where +
+                            "is outside the room or closer to a wall or obstacle than the "
+                            "robot's half width");
+        for (const auto& b : w.boxes)
+          if (robotOverlapsBox(p, fp, b)) r.fail(field, where + "overlaps '" + b.name + "'");
+        BoxSpec body;
+        body.center = {p.x, p.y};
+        body.size_x = fp.length;
+        body.size_y = fp.width;
+        body.yaw = p.theta;
+        for (size_t q = 0; q < people.size(); ++q) {
+          if (circleBoxDistance(people[q], body) < w.people[q].radius)
+            r.fail(Reader::index("people", q) + ".path[0]",
+                   "'" + w.people[q].name + "' stands on " + where + "at t = 0 (start +- " +
+                       "random_xy): the simulator could not start an episode there");
+        }
+      }
+    }
+  }
+}
+
 void validate(const Reader& r, const WorldConfig& w) {
   std::set<std::string> names;
   auto unique = [&](const std::string& name, const std::string& f) {
@@ -253,6 +303,11 @@ void validate(const Reader& r, const WorldConfig& w) {
     for (const auto& b : w.boxes) {
       if (circleBoxDistance(t.center, b) < t.radius)
         r.fail(f + ".center", "target '" + t.name + "' overlaps '" + b.name + "'");
+    }
+    for (size_t j = 0; j < i; ++j) {
+      const auto& o = w.targets[j];
+      if (std::hypot(t.center.x - o.center.x, t.center.y - o.center.y) < t.radius + o.radius)
+        r.fail(f + ".center", "target '" + t.name + "' overlaps target '" + o.name + "'");
     }
   }
   for (size_t i = 0; i < w.people.size(); ++i) {
@@ -275,6 +330,7 @@ void validate(const Reader& r, const WorldConfig& w) {
     r.fail("start",
            "outside the room, or the walls do not close it: the robot can drive out "
            "of the world");
+  checkStartRegion(r, w, reach);
   for (size_t i = 0; i < w.targets.size(); ++i) {
     if (!reach.target_reachable[i])
       r.fail(Reader::index("targets", i) + ".center",
@@ -339,10 +395,13 @@ WorldConfig loadWorldString(const std::string& yaml_text, const std::string& sou
   w.start.pose = {r.coordinate(r.require(start, "start", "x"), "start.x"),
                   r.coordinate(r.require(start, "start", "y"), "start.y"),
                   r.number(start, "start", "theta")};
+  if (std::abs(w.start.pose.theta) > kMaxAngle) r.fail("start.theta", "must be within +-2 pi rad");
   w.start.random_xy = r.numberOr(start, "start", "random_xy", 0.0);
   w.start.random_theta = r.numberOr(start, "start", "random_theta", 0.0);
-  if (w.start.random_xy < 0) r.fail("start.random_xy", "must be >= 0");
-  if (w.start.random_theta < 0) r.fail("start.random_theta", "must be >= 0");
+  if (w.start.random_xy < 0 || w.start.random_xy > kMaxRandomXy)
+    r.fail("start.random_xy", "must be in [0, " + Reader::text(kMaxRandomXy) + "] m");
+  if (w.start.random_theta < 0 || w.start.random_theta > kPi)
+    r.fail("start.random_theta", "must be in [0, pi] rad");
 
   validate(r, w);
   return w;

@@ -1,0 +1,15 @@
+# make safety-scenario: every scenario of config/scenarios/ driven greedily by the same
+# policies with the safety node off and on (same evaluation episodes). Two kinds of policy,
+# EKF-DQN(1) with its default config on the report seeds: trained on the empty track, and
+# trained on crossing_social with the safety node in the loop. Each (policy, seed) drives
+# each scenario's `episodes` greedy episodes per setting, so a table cell pools
+# 5 seeds x 10 = 50 episodes. Results: docs/results/safety_suite.{md,json} and
+# docs/results/safety_suite/*.png.
+description: the safety scenario suite, safety node off vs on, two policies
+runs_root: runs/safety_suite
+results: docs/results
+scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
+policies:
+  - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [0, 1, 2, 3, 4]}
+  - {name: people, label: trained on crossing_social with the safety node on,
+     algo: ekf_dqn_p1, seeds: [0, 1, 2, 3, 4], scenario: crossing_social, safety: true}
