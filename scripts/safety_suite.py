@@ -73,17 +73,18 @@ class EvalTask:
         self.name = '%s/%s_seed%d/%s' % (scenario.name, policy.name, seed, setting)
         self.checkpoint = os.path.join(suite.policy_dir(policy, seed), 'checkpoints', 'final.pt')
         self.seed = scenario.eval_seed + seed
+        self.episodes = policy.episodes_on(scenario)
         self.args = scenario_args(suite, scenario)
         self.what = self.left()
 
     def left(self):
-        return DONE if ss.eval_complete(self.run_dir, self.scenario.episodes) else 'evaluate'
+        return DONE if ss.eval_complete(self.run_dir, self.episodes) else 'evaluate'
 
     def command(self, port):
         return ['roslaunch', '-p', str(port), '--skip-log-check',
                 os.path.join(ROOT, 'launch', 'navigation.launch'), 'algo:=ekf_dqn_p1',
                 'mode:=evaluate', 'checkpoint:=%s' % self.checkpoint, 'seed:=%d' % self.seed,
-                'eval_episodes:=%d' % self.scenario.episodes,
+                'eval_episodes:=%d' % self.episodes,
                 'run_name:=%s' % os.path.basename(self.run_dir),
                 'runs_root:=%s' % os.path.dirname(self.run_dir), 'record:=true',
                 'safety:=%s' % str(self.setting == 'safety_on').lower()] + self.args

@@ -80,21 +80,19 @@ def training_table(suite, training):
 
 
 def markdown(suite, results, training, figures, command):
-    episodes = {s.name: s.episodes * len(suite.policies[0].seeds) for s in suite.scenarios}
     parts = [
         '# Safety scenario suite: the safety node off and on', '',
         'Written by `%s` (`make safety-scenario`). Every scenario of `config/scenarios/` is '
         'driven greedily by the same policies with the safety node off and on, on the same '
         'evaluation episodes (a policy of seed s drives the scenario\'s episodes of evaluation '
-        'seed `eval_seed` + s; each cell pools the policy\'s %d seeds, %s episodes per '
-        'scenario and setting). The metrics are ground truth from the simulator '
+        'seed `eval_seed` + s; each cell pools every seed of the policy, 50 episodes per '
+        'scenario and setting: the track policy 5 seeds x 10, the people policy 2 x 25). The metrics are ground truth from the simulator '
         '(`MissionStatus`): a contact is any touch between the robot\'s body and a person (it '
         'ends the episode); it is robot-caused when the robot\'s body moved toward the '
         'person faster than 0.1 m/s at the touch, otherwise the person walked into a '
         '(nearly) standing robot. Minimum separation is the smallest surface-to-surface '
         'distance between the robot\'s body and any person in the episode (0 at a contact).'
-        % (command, len(suite.policies[0].seeds),
-           ', '.join(sorted(set(map(str, episodes.values()))))), '',
+        % command, '',
         'Policies (EKF-DQN(1), default config, report seeds):', '']
     parts += ['- `%s`: %s.' % (p.name, p.label) for p in suite.policies]
     parts += ['', '## Summary: the policy %s' % suite.policies[0].label, '',

@@ -15,7 +15,8 @@ def test_committed_suite_has_every_scenario_the_issue_asks_for():
     assert {'crossing_blind', 'crossing_social', 'crossing_distracted', 'dart_out', 'standing',
             'crowd'} <= {s.name for s in suite.scenarios}
     for s in suite.scenarios:
-        assert s.episodes * len(suite.policies[0].seeds) >= 50, s.name
+        for p in suite.policies:
+            assert p.episodes_on(s) * len(p.seeds) >= 50, (s.name, p.name)
     crowd = suite.scenario('crowd')
     assert sum(p.get('mode') == 'social' for p in crowd.people) >= 6
     distracted = suite.scenario('crossing_distracted')

@@ -145,6 +145,13 @@ TEST(WorldFile, EveryRandomisedStartIsInTheRoomAndFree) {
               "people[0].path[0]");
 }
 
+TEST(WorldFile, AtMostAHundredPeople) {
+  std::string many = std::string(kValid) + "people:\n";
+  for (int i = 0; i < 101; ++i)
+    many += "  - {name: p" + std::to_string(i) + ", path: [[-4, -2]]}\n";
+  expectError(many, "at most 100 people");
+}
+
 TEST(WorldFile, ValuesNoRoomNeeds) {
   expectError(
       replace(kValid, "{x: 0, y: 0, theta: 0}", "{x: 0, y: 0, theta: 0, random_theta: 1e9}"),

@@ -26,7 +26,8 @@ SETTINGS = ('safety_off', 'safety_on')
 SETTING_TITLES = {'safety_off': 'safety node off', 'safety_on': 'safety node on'}
 _SCENARIO_KEYS = {'description', 'world', 'people', 'people_yield', 'eval_seed', 'episodes'}
 _SUITE_KEYS = {'description', 'runs_root', 'results', 'scenarios', 'policies'}
-_POLICY_KEYS = {'name', 'label', 'algo', 'seeds', 'episodes', 'scenario', 'safety'}
+_POLICY_KEYS = {'name', 'label', 'algo', 'seeds', 'episodes', 'scenario', 'safety',
+                'eval_episodes'}
 
 
 @dataclass
@@ -50,6 +51,10 @@ class Policy:
     episodes: int = 0               # training episodes; 0: the learner config's
     scenario: str = ''              # trained on this scenario's world; '': the empty track
     safety: bool = False            # trained with the safety node in the loop
+    eval_episodes: int = 0          # greedy episodes per seed and setting; 0: the scenario's
+
+    def episodes_on(self, scenario):
+        return self.eval_episodes or scenario.episodes
 
 
 @dataclass
@@ -169,7 +174,8 @@ def _parse_policy(entry, path, where, suite, root):
         raise ConfigError(path, 'must be true or false', key=where + '.safety')
     return Policy(name=str(entry['name']), label=str(entry.get('label', entry['name'])),
                   algo=algo, seeds=list(seeds), episodes=_int(entry, 'episodes', path, 0, 0),
-                  scenario=scenario, safety=safety)
+                  scenario=scenario, safety=safety,
+                  eval_episodes=_int(entry, 'eval_episodes', path, 0, 0))
 
 
 def compose_world(scenario):

@@ -33,7 +33,8 @@ struct SocialForceParams {
   double pass_right = 1.0;
   double max_speed_factor = 1.3;  // |v| <= factor * desired speed
   double arrive_distance = 0.25;  // m from a waypoint that counts as reached
-  double cutoff = 3.0;            // m of surface distance beyond which nothing repels
+  double cutoff = 3.0;            // m of surface distance beyond which no box or robot repels
+  double person_cutoff = 2.0;     // m, the same for people (their force there: 0.009 m/s^2)
 };
 
 // A box footprint with its rotation worked out once: the force asks for the nearest point of

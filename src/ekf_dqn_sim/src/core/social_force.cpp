@@ -32,10 +32,11 @@ Gap boxGap(const Vec2& p, double radius, const BoxShape& b) {
 }
 
 // Field-of-view weight of something in direction `toward` (unit) for a person looking along
-// `heading` (unit, or zero: looking everywhere).
-double viewWeight(const Vec2& heading, const Vec2& toward, const SocialForceParams& p) {
+// `heading` (unit, or zero: looking everywhere); `cos_view` is cos(view_half_angle).
+double viewWeight(const Vec2& heading, const Vec2& toward, double cos_view,
+                  const SocialForceParams& p) {
   if (heading.x == 0.0 && heading.y == 0.0) return 1.0;
-  return dot(heading, toward) >= std::cos(p.view_half_angle) ? 1.0 : p.behind_weight;
+  return dot(heading, toward) >= cos_view ? 1.0 : p.behind_weight;
 }
 
 // Repulsion of magnitude `magnitude` along `normal` (away from the other), plus, when the
@@ -93,6 +94,7 @@ Vec2 socialAcceleration(size_t self, const std::vector<Walker>& walkers,
   Vec2 a = (desired_velocity - me.velocity) * (1.0 / p.relaxation);
   const double want = norm(desired_velocity);
   const Vec2 way = want > 1e-9 ? desired_velocity * (1.0 / want) : heading;
+  const double cos_view = std::cos(p.view_half_angle);
   for (const auto& b : boxes) {
     if (farFrom(me.position, me.radius + p.cutoff, b)) continue;
     const Gap g = boxGap(me.position, me.radius, b);
@@ -105,14 +107,14 @@ Vec2 socialAcceleration(size_t self, const std::vector<Walker>& walkers,
   for (size_t j = 0; j < walkers.size(); ++j) {
     if (j == self) continue;
     const Vec2 d = me.position - walkers[j].position;
-    const double reach = p.cutoff + me.radius + walkers[j].radius;
+    const double reach = p.person_cutoff + me.radius + walkers[j].radius;
     if (d.x * d.x + d.y * d.y > reach * reach) continue;
     const double len = norm(d);
     const double gap = len - me.radius - walkers[j].radius;
     if (len < 1e-9) continue;
     const Vec2 n = d * (1.0 / len);
     const double mag = p.person_strength / p.person_range * std::exp(-gap / p.person_range) *
-                       viewWeight(heading, n * -1.0, p);
+                       viewWeight(heading, n * -1.0, cos_view, p);
     a = a + repulsion(n, mag, heading, way, d * -1.0, p);
   }
   if (robot && attention > 0.0) {
@@ -125,7 +127,7 @@ Vec2 socialAcceleration(size_t self, const std::vector<Walker>& walkers,
     if (g.distance <= p.cutoff) {
       const double mag = attention * p.robot_strength / p.robot_range *
                          std::exp(-g.distance / p.robot_range) *
-                         viewWeight(heading, g.normal * -1.0, p);
+                         viewWeight(heading, g.normal * -1.0, cos_view, p);
       a = a + repulsion(g.normal, mag, heading, way, robot->footprint.center - me.position, p);
     }
   }

@@ -22,6 +22,9 @@ constexpr double kMaxLength = 100.0;                        // m, box side, targ
 constexpr double kMaxHeight = 10.0;                         // m, box and person height
 constexpr double kMaxAngle = 2.0 * 3.14159265358979323846;  // rad, |yaw| and |theta|
 constexpr double kMaxRandomXy = 10.0;  // m, half-width of the randomised start box
+// People per world: the simulator keeps >= 1,000 ticks/s with this many (README, `sim_bench
+// --people`); a crowd larger than that is a typo or needs another simulator.
+constexpr size_t kMaxPeople = 100;
 constexpr double kPi = 3.14159265358979323846;
 
 // Carries the file name and the dotted field path so every error names both.
@@ -386,6 +389,9 @@ WorldConfig loadWorldString(const std::string& yaml_text, const std::string& sou
   if (root["people"]) {
     const YAML::Node people = root["people"];
     if (!people.IsSequence()) r.fail("people", "expected a list");
+    if (people.size() > kMaxPeople)
+      r.fail("people", "at most " + std::to_string(kMaxPeople) + " people, got " +
+                           std::to_string(people.size()));
     for (size_t i = 0; i < people.size(); ++i)
       w.people.push_back(readPerson(r, people[i], Reader::index("people", i)));
   }

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "ekf_dqn_sim/geometry.h"
 #include "ekf_dqn_sim/scripted_policy.h"
 #include "ekf_dqn_sim/simulator.h"
 
@@ -65,13 +66,61 @@ void dumpFrame(const WorldConfig& world, const SimConfig& cfg, long tick, const 
   }
   std::fclose(fp);
 }
+// `world` plus n people on free points of a 0.42 m grid, each going back and forth over
+// 0.2 m: scripted (`reverse`, 0.4 m/s) or social (0.8 m/s): the cost of people per tick.
+WorldConfig withPeople(WorldConfig world, int n, bool social) {
+  world.people.clear();
+  const Vec2 s{world.start.pose.x, world.start.pose.y};
+  for (double y = -20.0; y < 20.0 && static_cast<int>(world.people.size()) < n; y += 0.42) {
+    for (double x = -20.0; x < 20.0 && static_cast<int>(world.people.size()) < n; x += 0.42) {
+      bool free = std::hypot(x - s.x, y - s.y) > 1.0;
+      for (const auto& b : world.boxes)
+        free =
+            free && circleBoxDistance({x, y}, b) > 0.2 && circleBoxDistance({x + 0.2, y}, b) > 0.2;
+      // Inside the room: between walls on both sides along x.
+      int left = 0, right = 0;
+      for (const auto& b : world.boxes) {
+        if (!b.is_wall || std::abs(y - b.center.y) > b.size_y / 2) continue;
+        (b.center.x < x ? left : right)++;
+      }
+      if (!free || !left || !right) continue;
+      PersonSpec p;
+      p.name = "p" + std::to_string(world.people.size());
+      p.radius = 0.12;
+      p.height = 1.7;
+      p.path = {{x, y}, {x + 0.2, y}};
+      p.mode = social ? PathMode::kSocial : PathMode::kReverse;
+      p.speed = social ? 0.8 : 0.4;
+      p.social.route = Route::kReverse;
+      world.people.push_back(p);
+    }
+  }
+  return world;
+}
+
+int people(const WorldConfig& world, int n, long ticks) {
+  std::printf("| sim_bench %s + %d people, camera off | ticks | episodes | ticks/s |\n",
+              world.name.c_str(), n);
+  std::printf("|---|---:|---:|---:|\n");
+  for (const bool social : {false, true}) {
+    const WorldConfig w = withPeople(world, n, social);
+    const Result r = run(w, SimConfig{}, ticks, false);
+    std::printf("| %zu %s people | %ld | %d | %.0f |\n", w.people.size(),
+                social ? "social" : "scripted", ticks, r.episodes, r.ticks_per_s);
+  }
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 4 && std::string(argv[1]) == "--people") {
+    return people(loadWorldFile(argv[3]), std::atoi(argv[2]), argc > 4 ? std::atol(argv[4]) : 2000);
+  }
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: sim_bench WORLD.yaml [TICKS=20000] [CAMERA_TICKS=4000] "
-                 "[FRAME.ppm [AT_TICK=0]]\n");
+                 "[FRAME.ppm [AT_TICK=0]]\n"
+                 "       sim_bench --people N WORLD.yaml [TICKS=2000]  (N generated people)\n");
     return 2;
   }
   const WorldConfig world = loadWorldFile(argv[1]);
