@@ -85,14 +85,16 @@ def markdown(suite, results, training, figures, command):
         'Written by `%s` (`make safety-scenario`). Every scenario of `config/scenarios/` is '
         'driven greedily by the same policies with the safety node off and on, on the same '
         'evaluation episodes (a policy of seed s drives the scenario\'s episodes of evaluation '
-        'seed `eval_seed` + s; each cell pools every seed of the policy, 50 episodes per '
-        'scenario and setting: the track policy 5 seeds x 10, the people policy 2 x 25). The metrics are ground truth from the simulator '
+        'seed `eval_seed` + s; each cell pools every seed of the policy: %s). '
+        'The metrics are ground truth from the simulator '
         '(`MissionStatus`): a contact is any touch between the robot\'s body and a person (it '
         'ends the episode); it is robot-caused when the robot\'s body moved toward the '
         'person faster than 0.1 m/s at the touch, otherwise the person walked into a '
         '(nearly) standing robot. Minimum separation is the smallest surface-to-surface '
         'distance between the robot\'s body and any person in the episode (0 at a contact).'
-        % command, '',
+        % (command, ', '.join('%s %d seeds x %d episodes' % (
+            p.name, len(p.seeds), p.episodes_on(suite.scenarios[0])) for p in suite.policies)),
+        '',
         'Policies (EKF-DQN(1), default config, report seeds):', '']
     parts += ['- `%s`: %s.' % (p.name, p.label) for p in suite.policies]
     parts += ['', '## Summary: the policy %s' % suite.policies[0].label, '',
