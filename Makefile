@@ -8,7 +8,10 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
 	-DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror"
 JOBS ?= 2
 # make run ALGO=dqn SEED=3 EPISODES=50 RUN=name RECORD=1 TASK=paper OVERWRITE=1
-# (empty = run.sh's defaults)
+# (empty = run.sh's defaults). The recipe passes each one single-quoted (`q`), so a value
+# with spaces or shell characters reaches run.sh as it was given and is refused there by
+# name; run.sh's exit code becomes make's 2 ("make: *** [Makefile:NN: run] Error C").
+q = '$(subst ','\'',$(1))'
 ALGO ?=
 TASK ?=
 SEED ?=
@@ -29,8 +32,9 @@ test: build
 	scripts/run_tests.sh
 
 run: build
-	ALGO=$(ALGO) TASK=$(TASK) SEED=$(SEED) EPISODES=$(EPISODES) RUN=$(RUN) RECORD=$(RECORD) \
-	  OVERWRITE=$(OVERWRITE) scripts/run.sh
+	ALGO=$(call q,$(ALGO)) TASK=$(call q,$(TASK)) SEED=$(call q,$(SEED)) \
+	  EPISODES=$(call q,$(EPISODES)) RUN=$(call q,$(RUN)) RECORD=$(call q,$(RECORD)) \
+	  OVERWRITE=$(call q,$(OVERWRITE)) scripts/run.sh
 
 # The learning study (docs/results/learning_study.md) and the paper's Table 2 experiment
 # (docs/results/reproduce.md): every run through the whole stack, N at a time, resumable.

@@ -6,9 +6,13 @@
 #   make run ALGO=paper/ekf_dqn_p1      the paper's literal configuration (its task: paper)
 #   make run OVERWRITE=1          start the run folder afresh, deleting what it holds
 # An interrupted or killed run of the same name is resumed from its last checkpoint; a
-# finished one is kept. The exit code is 0 only when the learner finished cleanly (plain
+# finished one is kept. Exit codes: 0 only when the learner finished cleanly (plain
 # roslaunch exits 0 when a required node fails: scripts/roslaunch_checked.py reads how each
-# node ended), 130 after Ctrl-C, else 1 with the failed node's error as the last lines.
+# node ended), 130 after Ctrl-C, 2 when a variable or the run folder is refused before
+# anything starts (nothing is written then), else 1 with the failed node's error as the
+# last lines. `make run` itself exits 2 whenever this script exits non-zero (make's own
+# status for a failed recipe; its last line, "make: *** [Makefile:NN: run] Error C", names
+# this script's code C); see README.md.
 # RUNS_ROOT (default runs) and WORLD (a world file) are read from the environment.
 set -euo pipefail
 # shellcheck source=scripts/ros_env.sh
@@ -20,7 +24,7 @@ default_task=default
 [[ $algo == paper/* ]] && default_task=paper
 task="${TASK:-$default_task}"
 seed="${SEED:-0}"
-episodes="${EPISODES:-0}"
+episodes="${EPISODES:-}"
 run="${RUN:-${algo//\//_}_seed${seed}}"
 record="${RECORD:-0}"
 overwrite="${OVERWRITE:-0}"
@@ -29,10 +33,15 @@ folder="$runs_root/$run"
 
 # Named here: past this point a bad value would be blamed on the learner's config file.
 [[ $seed =~ ^[0-9]+$ ]] || { echo "make run: SEED must be a whole number >= 0, got '$seed'" >&2; exit 2; }
-[[ $episodes =~ ^[0-9]+$ ]] ||
+# EPISODES=0 would read as "unset" downstream (the learner's ~episodes 0 = the config's).
+[[ -z $episodes || $episodes =~ ^[1-9][0-9]*$ ]] ||
   { echo "make run: EPISODES must be a whole number >= 1 (empty: the config's run.episodes), got '$episodes'" >&2; exit 2; }
 [[ $record =~ ^[01]$ ]] || { echo "make run: RECORD must be 0 or 1, got '$record'" >&2; exit 2; }
 [[ $overwrite =~ ^[01]$ ]] || { echo "make run: OVERWRITE must be 0 or 1, got '$overwrite'" >&2; exit 2; }
+# RUN names a folder of RUNS_ROOT, never a path: checked before launch.log or any folder is
+# written (the learner refuses it too, but only once the graph is up).
+[[ -n $run && $run != */* && $run != . && $run != .. ]] ||
+  { echo "make run: RUN must be a folder name (no '/', not '.' or '..'; RUNS_ROOT picks the parent), got '$run'" >&2; exit 2; }
 world_arg=()
 if [ -n "${WORLD:-}" ]; then
   [ -f "$WORLD" ] || { echo "make run: WORLD: no file $WORLD" >&2; exit 2; }
@@ -65,7 +74,7 @@ explanation=$(mktemp)
 trap 'rm -f "$explanation"' EXIT
 code=0
 /usr/bin/python3 scripts/roslaunch_checked.py --log "$folder/launch.log" --explanation "$explanation" -- \
-  launch/navigation.launch algo:="$algo" task:="$task" seed:="$seed" episodes:="$episodes" \
+  launch/navigation.launch algo:="$algo" task:="$task" seed:="$seed" episodes:="${episodes:-0}" \
   runs_root:="$(realpath "$runs_root")" run_name:="$run" resume:="$resume" \
   overwrite:="$([ "$overwrite" = 1 ] && echo true || echo false)" \
   record:="$([ "$record" = 1 ] && echo true || echo false)" "${world_arg[@]}" || code=$?

@@ -83,12 +83,43 @@ def descendant(pid, marker):
 
 @pytest.mark.parametrize('variables,named', [
     ({'EPISODES': '-1'}, 'EPISODES'), ({'SEED': '-5'}, 'SEED'), ({'RECORD': 'yes'}, 'RECORD'),
+    # 0 is not "the config's episodes" (that is an empty EPISODES), and not a run.
+    ({'EPISODES': '0'}, 'EPISODES'), ({'SEED': '1 2'}, 'SEED'),
+    ({'RUN': '../../outside'}, 'RUN'), ({'RUN': '..'}, 'RUN'), ({'RUN': 'a/b'}, 'RUN'),
 ])
 def test_a_bad_make_variable_is_named(env, variables, named):
     code, out = run(env, **variables)
     assert code == 2, out
     assert out.startswith('make run: %s must be' % named), out
     assert 'dqn.yaml' not in out
+    # Refused before anything is written: no run folder, no launch.log, inside or outside.
+    assert not os.path.exists(env['RUNS_ROOT']), os.listdir(env['RUNS_ROOT'])
+    assert not os.path.exists(os.path.join(env['RUNS_ROOT'], '..', '..', 'outside'))
+
+
+def make_run(env, *variables):
+    """`make run VAR=value ...` as a caller types it, without rebuilding (`-o build`)."""
+    proc = subprocess.Popen(['make', '--no-print-directory', '-o', 'build', 'run'] +
+                            list(variables), cwd=ROOT, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    return finish(proc)
+
+
+@pytest.mark.parametrize('variable,named', [
+    ('SEED=1 2', 'SEED'), ('EPISODES=0', 'EPISODES'), ("RUN=it's; touch x/y", 'RUN'),
+    ('RUN=../../outside', 'RUN'),
+])
+def test_make_passes_its_variables_quoted_and_exits_2_on_a_refusal(env, variable, named):
+    code, out = make_run(env, variable)
+    # make's own status for a failed recipe is 2, whatever run.sh exited with; its last line
+    # names run.sh's code.
+    assert code == 2, out
+    lines = out.strip().splitlines()
+    assert lines[-1].startswith('make: *** [') and lines[-1].endswith('run] Error 2'), lines
+    assert lines[-2].startswith('make run: %s must be' % named), lines
+    assert 'command not found' not in out
+    assert not os.path.exists(os.path.join(ROOT, 'x'))
+    assert not os.path.exists(env['RUNS_ROOT'])
 
 
 def test_a_required_node_failing_fails_make_run_with_its_error_last(env, tmp_path):
@@ -99,6 +130,18 @@ def test_a_required_node_failing_fails_make_run_with_its_error_last(env, tmp_pat
     last = out.strip().splitlines()[-3:]
     assert 'required node simulator' in last[0] and 'exited with code 1' in last[0], last
     assert 'broken_world.yaml' in last[-1] and '[FATAL]' in last[-1], last
+
+
+def test_make_run_exits_2_when_a_node_fails_and_names_run_sh_code(env, tmp_path):
+    # README: run.sh exits 1 on a node failure; make turns any failed recipe into 2 and
+    # prints run.sh's code after the node's error.
+    world = tmp_path / 'broken_world.yaml'
+    world.write_text('room: [1, 2\n')
+    code, out = make_run(dict(env, WORLD=str(world)), 'ALGO=dqn', 'RUN=broken')
+    assert code == 2, out[-3000:]
+    last = out.strip().splitlines()[-2:]
+    assert 'broken_world.yaml' in last[0] and '[FATAL]' in last[0], last
+    assert last[1].startswith('make: *** [') and last[1].endswith('run] Error 1'), last
 
 
 def test_a_normal_end_reads_as_one_and_a_hard_kill_loses_no_episode(env):

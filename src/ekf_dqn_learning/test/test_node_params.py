@@ -62,6 +62,7 @@ def test_unknown_parameters_are_refused_by_name(params, named):
     ({'mode': 'play'}, '~mode', 'one of'),
     ({'run_name': 42}, '~run_name', 'string'),
     ({'run_name': 'a/b'}, '~run_name', 'folder name'),
+    ({'run_name': '..'}, '~run_name', 'folder name'),
     ({'robot': dict(ROBOT, wheel_radius=-0.1)}, '~robot/wheel_radius', '> 0'),
     ({'robot': dict(ROBOT, mass='heavy')}, '~robot/mass', 'number'),
     ({'robot': {'max_wheel_speed': 6.0}}, '~robot/wheel_radius', 'missing'),

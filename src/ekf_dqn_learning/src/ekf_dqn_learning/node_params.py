@@ -42,8 +42,8 @@ PARAMS = {
     'resume': ('bool', False, None),
     'overwrite': ('bool', False, None),
     'checkpoint': ('str', '', None),
-    'run_name': ('str', '', lambda v: None if '/' not in v else 'must be a folder name, not a '
-                 'path (runs_root picks the parent)'),
+    'run_name': ('str', '', lambda v: None if '/' not in v and v not in ('.', '..') else
+                 'must be a folder name, not a path (runs_root picks the parent)'),
     'runs_root': ('str', 'runs', lambda v: None if v else 'must not be empty'),
     'randomize_start': ('bool', UNSET, None),
     'step_timeout': ('number', 5.0, lambda v: None if v > 0 else 'must be > 0 (wall seconds)'),
