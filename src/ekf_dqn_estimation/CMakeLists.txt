@@ -33,6 +33,7 @@ add_library(ekf_core
   src/core/command_limits.cpp
   src/core/ekf_core.cpp
   src/core/geo_datum.cpp
+  src/core/input_checks.cpp
   src/core/lockstep_assembler.cpp
   src/core/motion_model.cpp
   src/core/sensor_mount.cpp
@@ -71,7 +72,8 @@ install(TARGETS ekf_bench ekf_bench_sender ekf_core ekf_node
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS bench/node_throughput.py test/ekf_node_event_client.py
+catkin_install_python(PROGRAMS bench/node_throughput.py test/ekf_node_bad_input_client.py
+  test/ekf_node_event_client.py
   test/ekf_node_lockstep_client.py test/ekf_node_params_client.py test/ekf_node_time_client.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -81,6 +83,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_ekf_core
     test/test_ekf_core.cpp
     test/test_geo_datum.cpp
+    test/test_input_checks.cpp
     test/test_lockstep_assembler.cpp
     test/test_lockstep_fixture.cpp
     test/test_motion_model.cpp
@@ -93,6 +96,13 @@ if(CATKIN_ENABLE_TESTING)
   get_filename_component(_pkg_real "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   target_compile_definitions(test_ekf_core PRIVATE
     LOCKSTEP_ARRIVALS="${_pkg_real}/../../tests/fixtures/lockstep_arrivals.yaml")
+  # The node's message checks, without roscore.
+  catkin_add_gtest(test_ros_conversions test/test_ros_conversions.cpp src/node/ros_conversions.cpp)
+  target_include_directories(test_ros_conversions PRIVATE include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_ros_conversions ekf_core mrpt::ros1bridge ${catkin_LIBRARIES}
+    GTest::gtest_main)
+  add_dependencies(test_ros_conversions ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/ekf_node_bad_input.test DEPENDENCIES ekf_node)
   add_rostest(test/ekf_node_event.test DEPENDENCIES ekf_node)
   add_rostest(test/ekf_node_lockstep.test DEPENDENCIES ekf_node)
   add_rostest(test/ekf_node_params.test DEPENDENCIES ekf_node)

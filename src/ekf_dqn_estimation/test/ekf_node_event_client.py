@@ -24,6 +24,7 @@ from ekf_dqn_msgs.srv import ResetFilter, ResetFilterRequest
 from geometry_msgs.msg import PoseWithCovarianceStamped, TwistStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu
+from tf2_msgs.msg import TFMessage
 
 N = 40
 STEP_NS = 10000000  # 10 ms of message time between samples
@@ -49,15 +50,22 @@ class EventClient(unittest.TestCase):
         self.init_pub = rospy.Publisher('initialpose', PoseWithCovarianceStamped,
                                         queue_size=10)
         self.odom_sub = rospy.Subscriber('ekf/odom', Odometry, self.on_odom, queue_size=1000)
+        self.tf = []
+        self.tf_sub = rospy.Subscriber('/tf', TFMessage, self.on_tf, queue_size=1000)
         rospy.Subscriber('diagnostics', DiagnosticArray, self.on_diag, queue_size=100)
         pubs = (self.odom_pub, self.imu_pub, self.cmd_pub, self.init_pub)
         self.wait_for(lambda: all(p.get_num_connections() > 0 for p in pubs) and
-                      self.odom_sub.get_num_connections() > 0 and self.counters,
+                      self.odom_sub.get_num_connections() > 0 and
+                      self.tf_sub.get_num_connections() > 0 and self.counters,
                       30.0, 'ekf_node connections')
 
     def on_odom(self, msg):
         with self.lock:
             self.odom.append(msg)
+
+    def on_tf(self, msg):
+        with self.lock:
+            self.tf += [t.header.stamp for t in msg.transforms if t.child_frame_id == 'odom']
 
     def on_diag(self, msg):
         with self.lock:
@@ -139,6 +147,12 @@ class EventClient(unittest.TestCase):
             stamps = [o.header.stamp for o in self.odom]
         self.assertEqual(len(stamps), 2 * N - 1, 'one ekf/odom per accepted measurement')
         self.assertEqual(stamps, sorted(stamps))
+        # Odometry and IMU share their stamps: map -> odom still goes out once per stamp
+        # (a repeated one is tf2's TF_REPEATED_DATA warning in every listener).
+        with self.lock:
+            tf_stamps = list(self.tf)
+        self.assertEqual(len(tf_stamps), len(set(tf_stamps)), 'map -> odom repeated a stamp')
+        self.assertEqual(set(tf_stamps), set(stamps))
         last = self.odom[-1]
         self.assertAlmostEqual(last.twist.twist.linear.x, 0.3, places=3)
         self.assertGreater(last.pose.pose.position.x, 0.0)

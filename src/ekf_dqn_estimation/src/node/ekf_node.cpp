@@ -134,10 +134,16 @@ void EkfNode::onGps(const sensor_msgs::NavSatFixConstPtr& msg) {
   if (mode_ == Mode::kEvent && !admitEvent(kGps, msg->header.stamp)) {
     return;
   }
-  std::string reason = "no datum yet";
+  // Checked before the datum sees it: a non-finite first fix must not become the map origin.
+  std::string reason = msg->status.status < sensor_msgs::NavSatStatus::STATUS_FIX
+                           ? std::string("no fix")
+                           : gpsProblem(*msg, overrides_);
   std::optional<GpsMeasurement> m;
-  if (const MapDatum& datum = datum_.forFix(*msg); datum.known()) {
-    m = toMeasurement(*msg, datum.get(), overrides_, &reason);
+  if (reason.empty()) {
+    reason = "no datum yet";
+    if (const MapDatum& datum = datum_.forFix(*msg); datum.known()) {
+      m = toMeasurement(*msg, datum.get(), overrides_, &reason);
+    }
   }
   bool no_tf = false;
   if (m) {
@@ -152,6 +158,9 @@ void EkfNode::onGps(const sensor_msgs::NavSatFixConstPtr& msg) {
   }
   if (mode_ == Mode::kLockstep) {
     if (TickInputs* slot = lockstepSlot(kGps, msg->header.stamp)) {
+      if (!m && !no_tf) {
+        reject(kGps, reason);
+      }
       slot->gps = m;
       processReadyTicks();
     }
@@ -172,15 +181,27 @@ void EkfNode::onImu(const sensor_msgs::ImuConstPtr& msg) {
   if (!mount) {
     return;  // never used unrotated
   }
-  const ImuMeasurement m = toMeasurement(*msg, overrides_, *mount);
+  // Every field the measurement reads, by name; a bad one drops the whole message.
+  const std::string problem = imuProblem(*msg, overrides_, !mount->identityRotation());
+  std::optional<ImuMeasurement> m;
+  if (problem.empty()) {
+    m = toMeasurement(*msg, overrides_, *mount);
+  }
   if (mode_ == Mode::kLockstep) {
     if (TickInputs* slot = lockstepSlot(kImu, msg->header.stamp)) {
+      if (!m) {
+        reject(kImu, problem);
+      }
       slot->imu = m;
       processReadyTicks();
     }
     return;
   }
-  enqueue(TimedEvent{m.stamp, kImu, m, std::nullopt});
+  if (!m) {
+    reject(kImu, problem);
+    return;
+  }
+  enqueue(TimedEvent{m->stamp, kImu, *m, std::nullopt});
 }
 
 void EkfNode::onOdom(const nav_msgs::OdometryConstPtr& in) {
@@ -192,46 +213,66 @@ void EkfNode::onOdom(const nav_msgs::OdometryConstPtr& in) {
   if (!child) {
     return;
   }
-  nav_msgs::Odometry moved;
   const bool in_base = child->identityRotation() && child->translation.isZero();
+  // The pose (odom -> base_link, for map -> odom) and the twist (the measurement) are used
+  // apart: a bad field drops only its part, and the message is counted invalid once.
+  const std::string pose_problem = odomPoseProblem(*in);
+  const std::string twist_problem =
+      enabled_[kOdom] ? odomTwistProblem(*in, overrides_, !in_base) : std::string();
+  nav_msgs::Odometry moved;
   if (!in_base) {
     moved = odomInBase(*in, *child);
   }
   const nav_msgs::Odometry& msg = in_base ? *in : moved;
-  const OdomTwistMeasurement m = toMeasurement(msg, overrides_);
+  std::optional<OdomTwistMeasurement> m;
+  if (enabled_[kOdom] && twist_problem.empty()) {
+    m = toMeasurement(msg, overrides_);
+  }
   // An invalid pose is dropped, the twist still used: map -> odom is skipped for that
   // tick in lockstep, event mode keeps the last good pose.
-  const std::optional<mrpt::math::TPose3D> pose = toPose(msg.pose.pose);
-  const auto rejectPose = [&] {
-    if (!pose) {
-      reject(kOdom, std::string("pose ") + kBadQuaternion + ", pose dropped, twist kept");
+  std::optional<mrpt::math::TPose3D> pose;
+  if (pose_problem.empty()) {
+    pose = toPose(msg.pose.pose);
+  }
+  const auto rejectParts = [&] {
+    if (!pose_problem.empty() || !twist_problem.empty()) {
+      std::string text;
+      if (!pose_problem.empty()) {
+        text = pose_problem + (m ? ", pose dropped, twist kept" : ", pose dropped");
+      }
+      if (!twist_problem.empty()) {
+        text += (text.empty() ? "" : "; ") + twist_problem +
+                (pose ? ", twist dropped, pose kept" : ", twist dropped");
+      }
+      reject(kOdom, text);
     }
   };
   if (mode_ == Mode::kLockstep) {
     if (TickInputs* slot = lockstepSlot(kOdom, msg.header.stamp)) {
-      rejectPose();
-      if (enabled_[kOdom]) {
-        slot->odom = m;
-      }
+      rejectParts();
+      slot->odom = m;
       slot->odom_pose = pose;
       processReadyTicks();
     }
     return;
   }
-  if (enabled_[kOdom]) {
-    rejectPose();
-    enqueue(TimedEvent{m.stamp, kOdom, m, pose});
+  rejectParts();
+  if (m) {
+    enqueue(TimedEvent{m->stamp, kOdom, *m, pose});
   } else if (pose) {
     odom_pose_ = pose;
-  } else {
-    rejectPose();
   }
 }
 
 void EkfNode::onCommand(const geometry_msgs::TwistStampedConstPtr& msg) {
   const Stamp t = toStamp(msg->header.stamp);
   Command cmd = toCommand(*msg);
-  const std::optional<std::string> violation = commandViolation(cmd, limits_);
+  std::optional<std::string> violation;
+  if (const std::string problem = commandProblem(*msg); !problem.empty()) {
+    violation = problem;
+  } else {
+    violation = commandViolation(cmd, limits_);
+  }
   if (mode_ == Mode::kEvent) {
     if (!admitEvent(kCommandCounter, msg->header.stamp)) {
       return;
@@ -268,10 +309,17 @@ void EkfNode::onCommand(const geometry_msgs::TwistStampedConstPtr& msg) {
 }
 
 void EkfNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStampedConstPtr& msg) {
-  const std::optional<mrpt::poses::CPosePDFGaussian> pose = toPosePdf(msg->pose);
+  const std::string problem = poseProblem(msg->pose, "pose.");
+  std::optional<mrpt::poses::CPosePDFGaussian> pose;
+  if (problem.empty()) {
+    pose = toPosePdf(msg->pose);
+  }
   if (mode_ == Mode::kLockstep) {
     if (TickInputs* slot = lockstepSlot(kInitialPose, msg->header.stamp)) {
-      slot->initial_pose = pose;  // empty: rejected (counted) when the tick is applied
+      if (!pose) {
+        reject(kInitialPose, problem);
+      }
+      slot->initial_pose = pose;
       processReadyTicks();
     }
     return;
@@ -280,7 +328,7 @@ void EkfNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStampedConstP
     return;
   }
   if (!pose) {
-    reject(kInitialPose, kBadQuaternion);
+    reject(kInitialPose, problem);
     return;
   }
   const Stamp t = std::max(toStamp(msg->header.stamp), core_.stamp());
@@ -312,6 +360,10 @@ void EkfNode::resetFilter(const ekf_dqn_msgs::ResetFilter::Request& req,
     core_.reset(t);
     res.success = true;
     res.message = "reset; position from the next GPS fix";
+  } else if (const std::string problem = poseProblem(req.initial_pose.pose, "initial_pose.pose.");
+             !problem.empty()) {
+    res.success = false;
+    res.message = "rejected: " + problem;
   } else if (const auto pose = toPosePdf(req.initial_pose.pose)) {
     const Status s = core_.reset(t, *pose);
     res.success = accepted(s);
@@ -338,12 +390,42 @@ void EkfNode::onDiagnosticsTimer(const ros::WallTimerEvent&) {
 // ---------------------------------------------------------------- output
 
 void EkfNode::publishEstimate(bool with_tf) {
+  // Backstop: the core never stores a non-finite state, and every input is checked; still,
+  // nothing non-finite leaves this node (counted suppressed_non_finite, logged).
+  const std::vector<PredictedEstimate> ahead = core_.predictAhead(horizon_, period_);
+  std::optional<std::string> bad = nonFiniteEstimate(core_.state(), core_.covariance());
+  if (!bad) {
+    bad = nonFinitePredictions(ahead);
+  }
+  if (bad) {
+    suppressOutput("estimate: " + *bad);
+    return;
+  }
   last_published_ = core_.stamp();
   ++published_;
   odom_pub_.publish(toOdometry(core_, map_frame_, base_frame_));
-  prediction_pub_.publish(toPrediction(core_, horizon_, period_, map_frame_, base_frame_));
-  if (publish_tf_ && with_tf && odom_pose_) {
-    tf_broadcaster_.sendTransform(mapToOdom(core_, *odom_pose_, map_frame_, odom_frame_));
+  prediction_pub_.publish(toPrediction(core_, ahead, period_, map_frame_, base_frame_));
+  // One map -> odom per stamp: several measurements sharing a stamp (event mode) would
+  // otherwise repeat it, which every tf2 listener warns about (TF_REPEATED_DATA).
+  if (publish_tf_ && with_tf && odom_pose_ && core_.stamp() > last_tf_stamp_) {
+    const geometry_msgs::TransformStamped tf =
+        mapToOdom(core_, *odom_pose_, map_frame_, odom_frame_);
+    if (const std::string problem = transformProblem(tf); !problem.empty()) {
+      suppressOutput("map -> odom: " + problem);
+      return;
+    }
+    last_tf_stamp_ = core_.stamp();
+    tf_broadcaster_.sendTransform(tf);
+  }
+}
+
+void EkfNode::suppressOutput(const std::string& what) {
+  ++suppressed_non_finite_;
+  const ros::WallTime now = ros::WallTime::now();
+  if ((now - last_suppressed_warning_).toSec() >= kWarningPeriod) {
+    last_suppressed_warning_ = now;
+    ROS_ERROR_STREAM(name_ << ": not published, " << what << " (" << suppressed_non_finite_
+                           << " outputs suppressed so far)");
   }
 }
 

@@ -96,6 +96,8 @@ class EkfNode {
   void reject(int counter, const std::string& reason);  // counted invalid, warned
   void warnThrottled(int counter, const std::string& text);
   void publishEstimate(bool with_tf = true);
+  // Counts and logs (throttled) an output withheld because it is not finite.
+  void suppressOutput(const std::string& what);
   void publishDiagnostics();
 
   Mode mode_ = Mode::kLockstep;
@@ -132,6 +134,9 @@ class EkfNode {
   ros::WallTime last_callback_error_;
   bool started_ = false;
   Stamp last_published_ = -1;
+  Stamp last_tf_stamp_ = -1;  // map -> odom goes out once per stamp
+  std::uint64_t suppressed_non_finite_ = 0;
+  ros::WallTime last_suppressed_warning_;
   std::optional<mrpt::math::TPose3D> odom_pose_;
   ros::WallTime last_progress_wall_;
 

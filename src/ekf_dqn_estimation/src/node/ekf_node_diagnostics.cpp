@@ -51,6 +51,7 @@ void EkfNode::publishDiagnostics() {
   filter.values.push_back(keyValue("orphan_stamps", assembler_.orphansTotal()));
   filter.values.push_back(keyValue("superseded_ticks", assembler_.supersededTotal()));
   filter.values.push_back(keyValue("callback_errors", callback_errors_));
+  filter.values.push_back(keyValue("suppressed_non_finite", suppressed_non_finite_));
   filter.values.push_back(keyValue("clock_jumps", clock_jumps_));
   array.status.push_back(filter);
   for (int i = 0; i <= kCommandCounter; ++i) {

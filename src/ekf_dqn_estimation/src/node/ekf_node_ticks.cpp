@@ -51,6 +51,7 @@ void EkfNode::checkClock() {
   odom_pose_.reset();
   started_ = false;
   last_published_ = -1;
+  last_tf_stamp_ = -1;
   ++resets_;
 }
 
@@ -157,17 +158,13 @@ void EkfNode::applyTick(const ReadyTick& tick) {
       started_ = true;
       ++resets_;
     }
-  } else if (in.received[kInitialPose]) {
-    reject(kInitialPose, kBadQuaternion);  // arrived, could not be converted
-  }
+  }  // an initialpose that arrived unusable was counted when it came
   ensureStarted(in.stamp);
   core_.setCommand(tick.command);
   core_.predictTo(in.stamp);
   if (in.gps) {
     record(kGps, core_.update(*in.gps));
-  } else if (in.received[kGps]) {
-    record(kGps, Status::kRejectedNonFinite);  // arrived without a fix
-  }
+  }  // a fix that arrived unusable (no fix, a non-finite field) was counted when it came
   if (in.imu) {
     record(kImu, core_.update(*in.imu));
   }

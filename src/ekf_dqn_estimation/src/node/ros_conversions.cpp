@@ -221,15 +221,130 @@ Command toCommand(const geometry_msgs::TwistStamped& msg) {
 }
 
 bool validQuaternion(const geometry_msgs::Quaternion& q) {
-  if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w)) {
-    return false;
+  return isUnitQuaternion(q.x, q.y, q.z, q.w);
+}
+
+namespace {
+
+FieldCheck& checkQuaternion(FieldCheck& c, const std::string& name,
+                            const geometry_msgs::Quaternion& q) {
+  return c.unitQuaternion(name, q.x, q.y, q.z, q.w);
+}
+
+FieldCheck& checkPoint(FieldCheck& c, const std::string& name, const geometry_msgs::Point& p) {
+  return c.finite({{name + ".x", p.x}, {name + ".y", p.y}, {name + ".z", p.z}});
+}
+
+FieldCheck& checkVector(FieldCheck& c, const std::string& name, const geometry_msgs::Vector3& v,
+                        bool all_axes) {
+  if (all_axes) {
+    c.finite({{name + ".x", v.x}, {name + ".y", v.y}});
   }
-  const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-  return std::abs(n - 1.0) < kQuaternionTolerance;
+  return c.finite({{name + ".z", v.z}});
+}
+
+}  // namespace
+
+std::string odomPoseProblem(const nav_msgs::Odometry& msg) {
+  FieldCheck c;
+  checkPoint(c, "pose.pose.position", msg.pose.pose.position);
+  checkQuaternion(c, "pose.pose.orientation", msg.pose.pose.orientation);
+  return c.describe();
+}
+
+std::string odomTwistProblem(const nav_msgs::Odometry& msg, const SensorOverrides& o, bool moved) {
+  FieldCheck c;
+  const auto& tw = msg.twist.twist;
+  const auto& cov = msg.twist.covariance;
+  if (moved) {
+    checkVector(c, "twist.twist.linear", tw.linear, true);
+    checkVector(c, "twist.twist.angular", tw.angular, true);
+    c.finiteEntries("twist.covariance", cov.data(), cov.size());
+    return c.describe();
+  }
+  if (o.use_odom_v) {
+    c.finite({{"twist.twist.linear.x", tw.linear.x}});
+  }
+  if (o.use_odom_omega) {
+    c.finite({{"twist.twist.angular.z", tw.angular.z}});
+  }
+  // Row-major 6x6: vx 0, wz 35, their cross terms 5 and 30 (dropped with an override).
+  const bool overridden = o.odom_v_sigma > 0.0 || o.odom_omega_sigma > 0.0;
+  if (o.use_odom_v && o.odom_v_sigma <= 0.0) {
+    c.finiteEntries("twist.covariance", cov.data(), cov.size(), {0});
+  }
+  if (o.use_odom_omega && o.odom_omega_sigma <= 0.0) {
+    c.finiteEntries("twist.covariance", cov.data(), cov.size(), {35});
+  }
+  if (o.use_odom_v && o.use_odom_omega && !overridden) {
+    c.finiteEntries("twist.covariance", cov.data(), cov.size(), {5, 30});
+  }
+  return c.describe();
+}
+
+std::string imuProblem(const sensor_msgs::Imu& msg, const SensorOverrides& o, bool rotated) {
+  FieldCheck c;
+  if (o.use_imu_yaw_rate) {
+    checkVector(c, "angular_velocity", msg.angular_velocity, rotated);
+    const auto& cov = msg.angular_velocity_covariance;
+    if (rotated && cov[0] != -1.0) {
+      c.finiteEntries("angular_velocity_covariance", cov.data(), cov.size());
+    } else if (o.gyro_sigma <= 0.0) {
+      c.finiteEntries("angular_velocity_covariance", cov.data(), cov.size(), {8});
+    }
+  }
+  // orientation_covariance[0] == -1 is REP-145's "no orientation": then nothing of it is read.
+  const auto& ocov = msg.orientation_covariance;
+  if (o.use_imu_yaw && ocov[0] != -1.0) {
+    checkQuaternion(c, "orientation", msg.orientation);
+    if (rotated) {
+      c.finiteEntries("orientation_covariance", ocov.data(), ocov.size());
+    } else if (o.yaw_sigma <= 0.0) {
+      c.finiteEntries("orientation_covariance", ocov.data(), ocov.size(), {0, 8});
+    } else {
+      c.finiteEntries("orientation_covariance", ocov.data(), ocov.size(), {0});  // the flag
+    }
+  }
+  return c.describe();
+}
+
+std::string gpsProblem(const sensor_msgs::NavSatFix& msg, const SensorOverrides& o) {
+  FieldCheck c;
+  c.finite({{"latitude", msg.latitude}, {"longitude", msg.longitude}, {"altitude", msg.altitude}});
+  if (o.gps_sigma <= 0.0 &&
+      msg.position_covariance_type != sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN) {
+    const auto& cov = msg.position_covariance;
+    c.finiteEntries("position_covariance", cov.data(), cov.size(), {0, 1, 3, 4});
+  }
+  return c.describe();
+}
+
+std::string poseProblem(const geometry_msgs::PoseWithCovariance& msg, const std::string& prefix) {
+  FieldCheck c;
+  checkPoint(c, prefix + "pose.position", msg.pose.position);
+  checkQuaternion(c, prefix + "pose.orientation", msg.pose.orientation);
+  c.finiteEntries(prefix + "covariance", msg.covariance.data(), msg.covariance.size());
+  return c.describe();
+}
+
+std::string commandProblem(const geometry_msgs::TwistStamped& msg) {
+  FieldCheck c;
+  c.finite({{"twist.linear.x", msg.twist.linear.x}, {"twist.angular.z", msg.twist.angular.z}});
+  return c.describe();
+}
+
+std::string transformProblem(const geometry_msgs::TransformStamped& t) {
+  FieldCheck c;
+  const auto& tr = t.transform.translation;
+  c.finite({{"translation.x", tr.x}, {"translation.y", tr.y}, {"translation.z", tr.z}});
+  checkQuaternion(c, "rotation", t.transform.rotation);
+  return c.describe();
 }
 
 std::optional<mrpt::math::TPose3D> toPose(const geometry_msgs::Pose& msg) {
-  if (!validQuaternion(msg.orientation)) {
+  const auto& position = msg.position;
+  if (!validQuaternion(msg.orientation) || !std::isfinite(position.x) ||
+      !std::isfinite(position.y) || !std::isfinite(position.z)) {
     return std::nullopt;
   }
   geometry_msgs::Pose p = msg;
@@ -239,7 +354,7 @@ std::optional<mrpt::math::TPose3D> toPose(const geometry_msgs::Pose& msg) {
 
 std::optional<mrpt::poses::CPosePDFGaussian> toPosePdf(
     const geometry_msgs::PoseWithCovariance& msg) {
-  if (!validQuaternion(msg.pose.orientation)) {
+  if (!poseProblem(msg, "").empty()) {
     return std::nullopt;
   }
   geometry_msgs::PoseWithCovariance p = msg;
@@ -275,8 +390,9 @@ nav_msgs::Odometry toOdometry(const EkfCore& core, const std::string& frame,
   return odom;
 }
 
-ekf_dqn_msgs::StatePrediction toPrediction(const EkfCore& core, int steps, double period,
-                                           const std::string& frame,
+ekf_dqn_msgs::StatePrediction toPrediction(const EkfCore& core,
+                                           const std::vector<PredictedEstimate>& ahead,
+                                           double period, const std::string& frame,
                                            const std::string& child_frame) {
   ekf_dqn_msgs::StatePrediction p;
   p.header.stamp = toRosTime(core.stamp());
@@ -287,7 +403,7 @@ ekf_dqn_msgs::StatePrediction toPrediction(const EkfCore& core, int steps, doubl
   const Command held = core.commandActive(core.stamp()) ? core.command() : Command();
   p.command.linear.x = held.v;
   p.command.angular.z = held.omega;
-  for (const PredictedEstimate& e : core.predictAhead(steps, period)) {
+  for (const PredictedEstimate& e : ahead) {
     ekf_dqn_msgs::PredictedState s;
     s.horizon = static_cast<uint32_t>(e.horizon);
     s.stamp = toRosTime(e.stamp);

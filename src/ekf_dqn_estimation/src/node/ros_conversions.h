@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <ekf_dqn_msgs/StatePrediction.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -15,6 +16,7 @@
 
 #include "ekf_dqn_estimation/ekf_core.h"
 #include "ekf_dqn_estimation/geo_datum.h"
+#include "ekf_dqn_estimation/input_checks.h"
 #include "ekf_dqn_estimation/sensor_mount.h"
 
 namespace ekf_dqn_estimation {
@@ -52,22 +54,40 @@ sensor_msgs::NavSatFix toFix(const GeoDatum& datum, const ros::Time& stamp,
                              const std::string& frame);
 Command toCommand(const geometry_msgs::TwistStamped& msg);
 // A finite quaternion of unit length within kQuaternionTolerance (MRPT throws on others).
-constexpr double kQuaternionTolerance = 1e-3;
 bool validQuaternion(const geometry_msgs::Quaternion& q);
 // nullopt when the orientation is not a valid quaternion (e.g. a default-constructed
-// message); the quaternion is normalised before it reaches MRPT.
+// message) or the position is not finite; the quaternion is normalised before it reaches MRPT.
 std::optional<mrpt::math::TPose3D> toPose(const geometry_msgs::Pose& msg);
 // The planar part (x, y, yaw) of a pose with covariance; nullopt as toPose.
 std::optional<mrpt::poses::CPosePDFGaussian> toPosePdf(
     const geometry_msgs::PoseWithCovariance& msg);
+
+// Every field of an input that the node reads, checked before any of it reaches the filter
+// (input_checks.h): the problems, each naming its message field ("" = usable).
+// wheel_odom: its pose (odom -> base_link, for map -> odom) and its twist are used apart.
+std::string odomPoseProblem(const nav_msgs::Odometry& msg);
+// `moved`: child_frame_id is not base_link, so all six twist components and the whole
+// covariance are read to move it.
+std::string odomTwistProblem(const nav_msgs::Odometry& msg, const SensorOverrides& o, bool moved);
+// `rotated`: header.frame_id is rotated against base_link (all three axes are read).
+// linear_acceleration is never used by the filter and not checked.
+std::string imuProblem(const sensor_msgs::Imu& msg, const SensorOverrides& o, bool rotated);
+std::string gpsProblem(const sensor_msgs::NavSatFix& msg, const SensorOverrides& o);
+// initialpose, ekf/reset: position, orientation, the whole covariance; `prefix` e.g. "pose.".
+std::string poseProblem(const geometry_msgs::PoseWithCovariance& msg, const std::string& prefix);
+std::string commandProblem(const geometry_msgs::TwistStamped& msg);
+// Output guard of /tf: translation and rotation finite.
+std::string transformProblem(const geometry_msgs::TransformStamped& t);
 
 geometry_msgs::PoseWithCovariance toPoseMsg(const StateVector& x, const StateMatrix& P);
 geometry_msgs::TwistWithCovariance toTwistMsg(const StateVector& x, const StateMatrix& P);
 
 nav_msgs::Odometry toOdometry(const EkfCore& core, const std::string& frame,
                               const std::string& child_frame);
-ekf_dqn_msgs::StatePrediction toPrediction(const EkfCore& core, int steps, double period,
-                                           const std::string& frame,
+// `ahead`: core.predictAhead(P, period).
+ekf_dqn_msgs::StatePrediction toPrediction(const EkfCore& core,
+                                           const std::vector<PredictedEstimate>& ahead,
+                                           double period, const std::string& frame,
                                            const std::string& child_frame);
 // map -> odom such that map -> odom -> base_link equals the EKF pose.
 geometry_msgs::TransformStamped mapToOdom(const EkfCore& core, const mrpt::math::TPose3D& odom_base,
