@@ -96,3 +96,41 @@ def test_without_normalisation_the_centre_is_ignored():
 def test_non_finite_measurements_are_refused():
     with pytest.raises(ObservationError, match='non-finite'):
         FeatureExtractor().extract(observation(gps_x=float('nan')))
+
+
+FOUR_TARGETS = [(3.0, 0.0), (5.5, 1.7), (4.5, 4.6), (1.0, 4.0)]
+
+
+def test_the_one_hot_is_sized_from_the_world_and_never_shares_a_slot():
+    # A valid world with 4 targets: the 4th target and "all reached" get their own slots.
+    from ekf_dqn_learning.world_targets import apply_world_targets
+    config = apply_world_targets(resolve({'features': {'target_one_hot': True,
+                                                       'target_relative': True}}),
+                                 FOUR_TARGETS)
+    assert config['features']['num_targets'] == 4
+    features = FeatureExtractor.from_config(config)
+    assert features.dim == 4 + 5 + 3
+    slots = []
+    for next_target in range(5):
+        vector = features.extract(observation(
+            mission=MissionState(next_target=next_target, num_targets=4)))
+        slots.append(tuple(vector[4:9]))
+    assert slots == [tuple(float(i == k) for i in range(5)) for k in range(5)]
+    # The 3-target track keeps its layout (and so its committed numbers).
+    track = FeatureExtractor.from_config(apply_world_targets(
+        resolve({'features': {'target_one_hot': True}}), FOUR_TARGETS[:3]))
+    assert track.names == FeatureExtractor.from_config(
+        resolve({'features': {'target_one_hot': True}})).names
+
+
+@pytest.mark.parametrize('kwargs,named', [
+    ({'target_one_hot': True, 'num_targets': 3}, 'features.num_targets'),
+    ({'target_relative': True, 'target_centres': FOUR_TARGETS[:3]}, 'features.target_centres'),
+])
+def test_a_world_with_more_targets_than_the_features_is_refused_by_name(kwargs, named):
+    features = FeatureExtractor(**kwargs)
+    with pytest.raises(ObservationError, match=r'sized for 3 targets \(%s\).*has 4 '
+                       r'\(MissionStatus.num_targets\)' % named):
+        features.extract(observation(mission=MissionState(next_target=3, num_targets=4)))
+    with pytest.raises(ObservationError, match='next_target 5 is outside 0..3'):
+        features.extract(observation(mission=MissionState(next_target=5, num_targets=3)))

@@ -298,3 +298,26 @@ def test_an_episode_row_is_written_only_once_its_checkpoint_is_on_disk(tmp_path)
     trainer.run.episodes.append = checked_append
     trainer.train()
     assert covered == [True] * config['run']['episodes']
+
+
+def test_a_checkpoint_of_a_3_target_world_is_refused_by_name_on_a_4_target_world(tmp_path):
+    from ekf_dqn_learning.world_targets import apply_world_targets
+    three = [(0.0, -1.5), (1.5, 0.0), (0.0, 1.5)]
+    four = three + [(-1.5, 1.0)]
+
+    def config(targets):
+        c = make_config(episodes=2)
+        c['features']['target_one_hot'] = True
+        return apply_world_targets(c, targets)
+    trained, _ = train(tmp_path, 'three', config(three))
+    final = trained.run.final_checkpoint_path()
+    evaluator = Trainer(config(four), PointRobotWorld(targets=four), runs_root=str(tmp_path),
+                        run_name='four', handle_signals=False)
+    with pytest.raises(CheckpointError, match='trained on a world with 3 targets.*this world '
+                       r'has 4 \(features.num_targets 4\)'):
+        evaluator.evaluate(checkpoint=final)
+    # Resuming the 3-target run on the 4-target world: the same refusal, not a config diff.
+    resumed = Trainer(config(four), PointRobotWorld(targets=four), runs_root=str(tmp_path),
+                      run_name='three', handle_signals=False)
+    with pytest.raises(CheckpointError, match='trained on a world with 3 targets'):
+        resumed.train(resume=True)

@@ -110,6 +110,21 @@ class FeatureExtractor:
         distance = math.hypot(tx - x, ty - y)
         return math.sin(bearing), math.cos(bearing), distance / self._position_scale
 
+    @staticmethod
+    def _check_targets(obs, feature, expected, key):
+        """The world the simulator runs must have the targets this feature was sized for:
+        with more, a target would share a slot with "all reached" (or read as done)."""
+        mission = obs.mission
+        if mission.num_targets != expected:
+            raise ObservationError(
+                'features.%s was sized for %d targets (%s) but the simulator\'s world has %d '
+                '(MissionStatus.num_targets) at t=%.3f: give the learner that world '
+                '(~world_file) or retrain for it' % (feature, expected, key,
+                                                     mission.num_targets, obs.stamp))
+        if not 0 <= mission.next_target <= expected:
+            raise ObservationError('MissionStatus.next_target %d is outside 0..%d at t=%.3f'
+                                   % (mission.next_target, expected, obs.stamp))
+
     def extract(self, obs):
         """The feature vector of `obs` as a new float32 array (safe to keep)."""
         x, y, yaw, v, omega = self.base_state(obs)
@@ -125,8 +140,9 @@ class FeatureExtractor:
             out[i + 1] = math.cos(yaw)
             i += 2
         if self.target_one_hot:
+            self._check_targets(obs, 'target_one_hot', self.num_targets, 'features.num_targets')
             out[i:i + self.num_targets + 1] = 0.0
-            out[i + min(max(obs.mission.next_target, 0), self.num_targets)] = 1.0
+            out[i + obs.mission.next_target] = 1.0
             i += self.num_targets + 1
         if self.sonar:
             if obs.sonar_ranges is None or len(obs.sonar_ranges) != self.sonar_count:
@@ -137,6 +153,8 @@ class FeatureExtractor:
                 / self.sonar_max_range
             i += self.sonar_count
         if self.target_relative:
+            self._check_targets(obs, 'target_relative', len(self.target_centres),
+                                'features.target_centres')
             out[i:i + 3] = self._target_relative(x, y, yaw, obs.mission.next_target)
         if not np.isfinite(out).all():
             # One NaN in the replay memory poisons every later update, so refuse it here.

@@ -177,6 +177,7 @@ class Trainer:
         if path is None:
             raise CheckpointError(self.run.checkpoint_dir, 'no checkpoint to resume from')
         payload = load_checkpoint(path)
+        self._check_feature_layout(payload, path)
         self._check_resumable_config(payload['config'], path)
         self._check_environment()
         self._build_agent()
@@ -207,6 +208,24 @@ class Trainer:
                           'environment (%s differ: %s now, %s then), so it cannot be continued '
                           'here' % (', '.join(changed), {k: current.get(k) for k in changed},
                                     {k: stored.get(k) for k in changed}))
+
+    def _check_feature_layout(self, payload, path):
+        """A network only fits the state layout it was trained on; the one-hot of the next
+        target is sized by the world's number of targets, so say that when it is the cause."""
+        stored = payload.get('feature_names')
+        current = list(self.features.names)
+        if stored is None or list(stored) == current:
+            return
+        stored_targets = sum(1 for n in stored if n.startswith('target_') and n[7:].isdigit())
+        current_targets = sum(1 for n in current if n.startswith('target_') and n[7:].isdigit())
+        if stored_targets and current_targets and stored_targets != current_targets:
+            raise CheckpointError(path, 'was trained on a world with %d targets (a %d-slot '
+                                  'next-target one-hot), this world has %d '
+                                  '(features.num_targets %d): its network cannot drive here'
+                                  % (stored_targets - 1, stored_targets, current_targets - 1,
+                                     current_targets - 1))
+        raise CheckpointError(path, 'was trained on the state %s, this config builds %s'
+                              % (list(stored), current))
 
     def _check_resumable_config(self, stored, path):
         current = copy.deepcopy(self.config)
@@ -348,6 +367,7 @@ class Trainer:
         else:
             own_run = False
         payload = load_checkpoint(checkpoint)
+        self._check_feature_layout(payload, checkpoint)
         if own_run:
             # The run's own network is evaluated with the config it was trained with.
             self._check_resumable_config(payload['config'], checkpoint)

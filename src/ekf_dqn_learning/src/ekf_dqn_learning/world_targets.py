@@ -25,3 +25,13 @@ def load_target_centres(path):
             raise ConfigError(path, 'must be [x, y] in metres', key='targets[%d].center' % i)
         centres.append((float(centre[0]), float(centre[1])))
     return centres
+
+
+def apply_world_targets(config, centres):
+    """Puts the world's targets into `config`: their centres (features.target_centres) and
+    their number (features.num_targets), which sizes the next-target one-hot. A network's
+    input size therefore follows the world: a checkpoint trained on a world with another
+    number of targets is refused by the trainer (feature names differ)."""
+    config['features']['target_centres'] = [list(c) for c in centres]
+    config['features']['num_targets'] = len(centres)
+    return config

@@ -19,7 +19,7 @@ from ekf_dqn_learning.errors import LearnerError
 from ekf_dqn_learning.node_params import UNSET
 from ekf_dqn_learning.reward import RewardFunction
 from ekf_dqn_learning.trainer import Trainer
-from ekf_dqn_learning.world_targets import load_target_centres
+from ekf_dqn_learning.world_targets import apply_world_targets, load_target_centres
 from ekf_dqn_msgs.msg import EpisodeSummary
 
 from .lockstep_env import LockstepEnv, SimulatorLost
@@ -62,11 +62,12 @@ class LearnerNode:
         if 'max_wheel_speed' in robot:
             node_params.check_actions(self.config, self.config_path, robot['max_wheel_speed'])
         self.check_ekf_horizon()
-        # And so are the targets: a state that uses them reads the world the simulator runs.
+        # And so are the targets: a state that uses them reads the world the simulator runs,
+        # and the next-target one-hot has one slot per target of that world (plus "all
+        # reached").
         world_file = params['world_file']
         if world_file:
-            self.config['features']['target_centres'] = [
-                list(c) for c in load_target_centres(world_file)]
+            apply_world_targets(self.config, load_target_centres(world_file))
         self.mode = params['mode']
         self.resume = params['resume']
         self.overwrite = params['overwrite']
