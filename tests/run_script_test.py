@@ -130,6 +130,8 @@ def test_a_required_node_failing_fails_make_run_with_its_error_last(env, tmp_pat
     last = out.strip().splitlines()[-3:]
     assert 'required node simulator' in last[0] and 'exited with code 1' in last[0], last
     assert 'broken_world.yaml' in last[-1] and '[FATAL]' in last[-1], last
+    # The shutdown that follows is no error of its own: no traceback of an interrupted node.
+    assert 'Traceback' not in out and 'KeyboardInterrupt' not in out, out[-3000:]
 
 
 def test_make_run_exits_2_when_a_node_fails_and_names_run_sh_code(env, tmp_path):

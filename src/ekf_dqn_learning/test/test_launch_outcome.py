@@ -58,6 +58,30 @@ def test_a_learner_failure_and_a_python_traceback():
     assert watcher.exit_code() == 1 and watcher.explanation()[-1] == '  ValueError: broken'
 
 
+def test_a_start_failure_ends_with_the_one_real_error_and_normalised_paths():
+    # The simulator fails at start; roslaunch's SIGINT catches the learner still importing
+    # (a KeyboardInterrupt traceback) and another node logged an error first.
+    died = 'process has died [pid 11583, exit code 1, cmd simulator_node __name:=simulator].'
+    fatal = ('\x1b[31m[FATAL] [1797384619.70]: simulator: /repo/launch/../config/worlds/'
+             'track.yaml: key \'room\': missing\x1b[0m\n')
+    interrupted = ['Traceback (most recent call last):\n',
+                   '  File "/repo/src/learner_node", line 5, in <module>\n',
+                   'KeyboardInterrupt\n']
+    lines = interrupted + [fatal, '[ERROR] [1797384619.71]: ekf: waiting for /clock\n'] + \
+        banner('simulator-2', died) + SHUTDOWN + interrupted
+    watcher, shown = watch(lines)
+    explanation = watcher.explanation()
+    assert explanation[-1] == ("  [FATAL] [1797384619.70]: simulator: /repo/config/worlds/"
+                               "track.yaml: key 'room': missing")
+    assert not any('KeyboardInterrupt' in line for line in explanation)
+    assert not any('/../' in line for line in shown)
+    assert any('/repo/config/worlds/track.yaml' in line for line in shown)
+    # Relative paths and URLs are left as they are.
+    from ekf_dqn_learning.launch_outcome import normalise_paths
+    assert normalise_paths('../a and http://h/../b and /x/./y/../z') == \
+        '../a and http://h/../b and /x/z'
+
+
 def test_killed_learner_interrupted_learner_and_other_failures():
     killed, _ = watch(banner('learner-4', 'process has died [pid 9, exit code -9, cmd l].'))
     assert killed.exit_code() == 1

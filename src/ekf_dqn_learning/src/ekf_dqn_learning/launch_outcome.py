@@ -14,8 +14,12 @@ and `[name] process has died [...]` for a node that is not required. LaunchWatch
 those lines as they stream by: it tells what to show (a required learner that finished
 cleanly is the normal end of a run, so its red banner becomes one plain line), the exit code
 of the whole launch, and the failed node's own error lines to repeat at the very end.
+Paths in what it shows are normalised (`/repo/launch/../config/x.yaml` ->
+`/repo/config/x.yaml`, as launch files build them from `$(dirname)`), and a
+`KeyboardInterrupt` (a node stopped by roslaunch's shutdown) is never taken for the error.
 """
 
+import os
 import re
 
 ANSI = re.compile(r'\x1b\[[0-9;]*m')
@@ -27,12 +31,22 @@ ERROR = re.compile(r'\[(ERROR|FATAL)\]|^(RLException|ERROR):')
 TRACEBACK = 'Traceback (most recent call last):'
 LAUNCH_START = '... logging to '  # roslaunch's first line
 
+# An absolute path with a `.` or `..` component.
+DOTTED_PATH = re.compile(r'(?<![\w.~:/])/[^\s\'"(),;:\[\]]*/\.\.?(?=/)[^\s\'"(),;:\[\]]*')
+# A Python node interrupted by roslaunch's SIGINT: a consequence of the shutdown, not a cause.
+INTERRUPT = 'KeyboardInterrupt'
+
 OK, FAILED, INTERRUPTED = 0, 1, 130
 ERROR_LINES = 8  # a node's fatal message plus the few errors before it
 
 
 def plain(line):
     return ANSI.sub('', line).rstrip('\n')
+
+
+def normalise_paths(text):
+    """`text` with every absolute path that has `.` / `..` components normalised."""
+    return DOTTED_PATH.sub(lambda m: os.path.normpath(m.group(0)), text)
 
 
 def exit_code_of(description):
@@ -60,6 +74,7 @@ class LaunchWatcher:
 
     def feed(self, line):
         """The lines to show for `line` (none while a banner is buffered)."""
+        line = normalise_paths(line)
         text = plain(line)
         if self._banner is not None:
             self._banner.append(line)
@@ -94,7 +109,8 @@ class LaunchWatcher:
         elif self._traceback and text and not text.startswith(' '):
             # The exception line ends a Python traceback.
             self._traceback = False
-            self._add_error(text)
+            if not text.startswith(INTERRUPT):
+                self._add_error(text)
         elif ERROR.search(text) or match and exit_code_of(text) != 0:
             self._add_error(text)
 
@@ -148,8 +164,17 @@ class LaunchWatcher:
         lines += ['node %s exited with code %s' % failure for failure in self.other_failures]
         if self.errors:
             lines.append('its last error messages:')
-            lines += ['  ' + line for line in self.errors]
+            lines += ['  ' + line for line in self._failed_node_last(self.errors)]
         return lines
+
+    def _failed_node_last(self, errors):
+        """The errors, the failed required node's own ones last (its messages start with
+        its name: "simulator: ..."), so the one real error is the very last line."""
+        if self.required is None:
+            return errors
+        node = self.required[0].rsplit('-', 1)[0]
+        own = re.compile(r'(\]: |^)/?%s: ' % re.escape(node))
+        return [e for e in errors if not own.search(e)] + [e for e in errors if own.search(e)]
 
 
 def explain_log(path, main_node='learner'):
