@@ -103,7 +103,11 @@ class LearnerFailure(unittest.TestCase):
         return out
 
     def test_a_ekf_dies(self):
-        self.kill_and_check('ekf', ['waiting for ekf/prediction'])
+        out = self.kill_and_check('ekf', ['waiting for ekf/prediction'])
+        # It says what it knows: the EKF is gone, the simulator is not.
+        self.assertIn('ekf_node gone', out)
+        self.assertIn('simulator_node (/simulator) is alive', out)
+        self.assertNotIn('die?', out)
         # Resumable: with a fresh EKF the run continues from the checkpoint's episode.
         self.procs['ekf'] = stack_process.start_ekf('ekf', self.config_dir, self.log('ekf2'))
         self.learner = self.start('learner_resume', resume=True)
@@ -118,7 +122,11 @@ class LearnerFailure(unittest.TestCase):
         self.assertGreaterEqual(len(episodes), self.episodes_done + 1)
 
     def test_b_simulator_dies(self):
-        self.kill_and_check('simulator', ['waiting for mission/status', 'sim/reset'])
+        out = self.kill_and_check('simulator', ['waiting for mission/status', 'sim/reset'])
+        # Mid-episode the tick times out (then the simulator is named as gone); during a
+        # reset the service call fails first.
+        self.assertTrue('simulator_node gone' in out or 'sim/reset' in out, out[-3000:])
+        self.assertNotIn('alive but slow', out)
 
 
 if __name__ == '__main__':

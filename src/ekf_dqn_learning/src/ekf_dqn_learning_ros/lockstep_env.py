@@ -4,13 +4,16 @@ reset: call sim/reset, then wait for the new episode's tick 0. step: publish nav
 stamped t_k, then wait for tick k+1. A tick is taken only when it is complete (see
 ekf_dqn_learning.tick_sync), so what the learner sees never depends on message timing.
 If no complete tick arrives within `step_timeout` wall seconds, the environment raises
-SimulatorLost naming what it still waits for, instead of hanging.
+SimulatorLost naming what it still waits for and what it knows of the nodes it waits on
+(ekf_dqn_learning.stall: still registered with the master, answering, when they last sent
+something, how long the last tick took), instead of hanging.
 With a safety node (`safety=True`) each step also waits for the node's safety/status of
 the command it sent, to record whether the command was replaced by a zero command.
 """
 
 import threading
 import time
+import xmlrpc.client
 
 import rosgraph
 import rospy
@@ -21,6 +24,7 @@ from sensor_msgs.msg import Imu, NavSatFix, PointCloud2
 from ekf_dqn_learning.env import MissionEnv
 from ekf_dqn_learning.errors import ObservationError
 from ekf_dqn_learning.geodesy import EnuFrame
+from ekf_dqn_learning.stall import PeerState, describe_stall
 from ekf_dqn_learning.tick_sync import STATUS_TOPIC, SharedTickAssembler
 from ekf_dqn_msgs.msg import MissionStatus, SafetyStatus, StatePrediction
 from ekf_dqn_msgs.srv import ResetEpisode
@@ -30,6 +34,26 @@ from . import conversions
 GPS, IMU, ODOM, START, SONAR = 'gps/fix', 'imu/data', 'wheel_odom', 'initialpose', 'sonar'
 PREDICTION = 'ekf/prediction'
 SAFETY_STATUS = 'safety/status'
+PING_TIMEOUT = 1.0  # wall s a node's XML-RPC API has to answer when a tick is overdue
+
+
+class _TimeoutTransport(xmlrpc.client.Transport):
+    def make_connection(self, host):
+        connection = super().make_connection(host)
+        connection.timeout = PING_TIMEOUT
+        return connection
+
+
+def node_responds(master, name):
+    """Whether node `name` answers its XML-RPC API (a process that is gone or stopped
+    does not, although the master may still list it)."""
+    try:
+        uri = master.lookupNode(name)
+        code, _, _ = xmlrpc.client.ServerProxy(uri, transport=_TimeoutTransport()).getPid(
+            rospy.get_name())
+        return code == 1
+    except (OSError, xmlrpc.client.Error, rosgraph.MasterException):
+        return False
 
 
 class SimulatorLost(RuntimeError):
@@ -77,11 +101,17 @@ class LockstepEnv(MissionEnv):
         self._cmd = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10,
                                     tcp_nodelay=True)
         self._reset = None
+        # For the step-timeout diagnosis: when each topic last brought a message (wall,
+        # monotonic), who published the awaited topics at connect, the last tick's duration.
+        self._last_seen = {}
+        self._publishers = {}
+        self._last_tick_s = None
 
     # ------------------------------------------------------------------ callbacks
 
     def _subscribe(self, topic, msg_type):
         def store(msg):
+            self._last_seen[topic] = time.monotonic()
             self._assembler.add(topic, conversions.stamp_ns(msg.header.stamp), msg)
         return rospy.Subscriber(topic, msg_type, store, queue_size=100, tcp_nodelay=True)
 
@@ -110,6 +140,7 @@ class LockstepEnv(MissionEnv):
         return braked
 
     def _on_status(self, msg):
+        self._last_seen[STATUS_TOPIC] = time.monotonic()
         self._assembler.add_status(conversions.stamp_ns(msg.header.stamp), msg, msg.sensors,
                                    msg.tick)
 
@@ -133,6 +164,7 @@ class LockstepEnv(MissionEnv):
         while True:
             lacking = self._unconnected(master)
             if not lacking:
+                self._publishers = dict(master.getSystemState()[0])
                 return
             if time.monotonic() > deadline:
                 raise SimulatorLost('not connected after %.0f s: %s'
@@ -226,13 +258,42 @@ class LockstepEnv(MissionEnv):
         return resp
 
     def _wait_tick(self, after_ns, what):
+        started = time.monotonic()
         tick = self._assembler.wait_take(after_ns, self.step_timeout, rospy.is_shutdown)
         if tick is None:
-            raise SimulatorLost('no complete %s within %.1f s (waiting for %s): did '
-                                'simulator_node or ekf_node die?'
-                                % (what, self.step_timeout,
-                                   ', '.join(sorted(self._assembler.missing_after(after_ns)))))
+            missing = self._assembler.missing_after(after_ns)
+            raise SimulatorLost(describe_stall(what, self.step_timeout, missing,
+                                               self._peer_states(), self._last_tick_s))
+        self._last_tick_s = time.monotonic() - started
         return tick
+
+    def _peer_states(self):
+        """What the master and the nodes themselves say about the simulator (and the EKF,
+        for EKF-DQN), now that a tick is overdue."""
+        roles = [('simulator_node', STATUS_TOPIC)]
+        if self.need_prediction:
+            roles.append(('ekf_node', PREDICTION))
+        me = rospy.get_name()
+        master = rosgraph.Master(me)
+        try:
+            current = dict(master.getSystemState()[0])
+        except (OSError, rosgraph.MasterException):
+            current = {}  # the master itself is gone: so is every registration
+        states = []
+        now = time.monotonic()
+        for role, topic in roles:
+            resolved = rospy.resolve_name(topic)
+            names = [n for n in self._publishers.get(resolved) or current.get(resolved, [])
+                     if n != me]
+            seen = self._last_seen.get(topic)
+            since = now - seen if seen is not None else None
+            if not names:
+                states.append(PeerState(role, '', False, False, since))
+            for name in names:
+                registered = name in current.get(resolved, [])
+                states.append(PeerState(role, name, registered,
+                                        registered and node_responds(master, name), since))
+        return states
 
     def _observe(self, tick):
         """Tick k's Observation; a sensor absent from tick k (slower rate, dropout) holds
