@@ -22,7 +22,7 @@ TARGETS = [(3.0, 0.0), (3.0, 4.0)]
 
 def observation(x, y, yaw, next_target, prediction=None):
     return Observation(stamp=0.5, gps_x=x, gps_y=y, odom_v=0.2, imu_omega=0.0, yaw=yaw,
-                       mission=MissionState(next_target=next_target),
+                       mission=MissionState(next_target=next_target, num_targets=len(TARGETS)),
                        predictions=[prediction] if prediction else [])
 
 
