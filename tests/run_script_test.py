@@ -98,7 +98,9 @@ def test_a_bad_make_variable_is_named(env, variables, named):
 
 
 def make_run(env, *variables):
-    """`make run VAR=value ...` as a caller types it, without rebuilding (`-o build`)."""
+    """`make run VAR=value ...` as a caller types it, without rebuilding (`-o build`); not as
+    a sub-make of `make test` (that one would print `make[1]:` and inherit its flags)."""
+    env = {k: v for k, v in env.items() if k not in ('MAKELEVEL', 'MAKEFLAGS', 'MFLAGS')}
     proc = subprocess.Popen(['make', '--no-print-directory', '-o', 'build', 'run'] +
                             list(variables), cwd=ROOT, env=env, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True, start_new_session=True)
