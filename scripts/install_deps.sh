@@ -26,6 +26,8 @@ packages=(
   python3-yaml libopenblas0-pthread
   # tests and lint
   googletest libgtest-dev python3-pytest catkin-lint clang-format flake8
+  # the run report's screenshot test: headless Chromium driven over its DevTools protocol
+  chromium python3-websocket
   # build tools
   build-essential cmake git pkgconf
 )

@@ -1,0 +1,12 @@
+cmake_minimum_required(VERSION 3.10)
+project(ekf_dqn_experiments)
+
+find_package(catkin REQUIRED)
+
+# Installs the ROS-free ekf_dqn_experiments module (under src/) via setup.py.
+catkin_python_setup()
+
+catkin_package()
+
+# The module's unit tests are plain pytest files (test/test_*.py); `make test` runs them
+# with pytest directly, so nothing is registered here.
