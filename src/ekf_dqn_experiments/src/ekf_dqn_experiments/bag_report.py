@@ -223,11 +223,11 @@ def _episode(out_dir, n, why, row, bag_episode, topics, world):
                   ('ticks with NEES in [%.2f, %.2f]' % (low, high),
                    '%.0f %%' % (100 * stats['nees_in_band']))]
     else:
-        notes.append('no EKF error figures: the bag lacks %s for this episode'
-                     % ' and '.join(t for t, table in (('ekf/odom', ekf), ('ground_truth/odom',
-                                                                         truth))
-                                    if table is None or not len(table['t'])) or
-                     'no EKF estimate stamped like a ground-truth pose')
+        lacking = [topic for topic, table in (('ekf/odom', ekf), ('ground_truth/odom', truth))
+                   if table is None or not len(table['t'])]
+        notes.append('no EKF error figures: ' + (
+            'the bag lacks %s for this episode' % ' and '.join(lacking) if lacking else
+            'no EKF estimate has the stamp of a ground-truth pose'))
     return {'episode': n, 'why': why, 'facts': facts, 'figures': figures, 'notes': notes,
             'ekf': stats, 'contacts': len(contacts), 'stopped': len(stopped),
             'slowed': len(slowed)}

@@ -38,7 +38,8 @@ def split(mission_rows):
     simulator's episode counter changes or the tick index starts again."""
     episodes, current = [], []
     for row in mission_rows:
-        if current and (row['episode'] != current[-1]['episode'] or row['tick'] <= current[-1]['tick']):
+        previous = current[-1] if current else None
+        if previous and (row['episode'] != previous['episode'] or row['tick'] <= previous['tick']):
             episodes.append(BagEpisode(current))
             current = []
         current.append(row)

@@ -1,6 +1,7 @@
 """The run's score curve from episodes.csv, with the episodes the report looks at marked."""
 
 from ekf_dqn_learning.metrics import MOVING_AVERAGE_WINDOW, moving_average
+from matplotlib.ticker import MaxNLocator
 
 from .figure_style import plt, save
 
@@ -19,6 +20,7 @@ def plot_score_curve(path, title, rows, marked):
         ax.plot(shown, [by_episode[e] for e in shown], linestyle='none', marker='o',
                 markersize=8, markerfacecolor='none', markeredgecolor='#d62728',
                 markeredgewidth=1.5, label='episodes drawn below')
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel('episode')
     ax.set_ylabel('score (return)')
     ax.set_title(title)
