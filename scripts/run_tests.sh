@@ -36,6 +36,10 @@ echo "== make run (tests/run_script_test.py: exit codes, messages, kill and resu
 /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/run_script_test.py \
   --junitxml="$results/pytest/run_script.xml" || status=1
 
+echo "== make run RECORD=1, then make report (tests/report_smoke_test.py: the run report of a real bag)"
+/usr/bin/python3 -m pytest -q -p no:cacheprovider tests/report_smoke_test.py \
+  --junitxml="$results/pytest/report_smoke.xml" || status=1
+
 echo "== catkin_make install, then one episode from the install space (tests/install_smoke_test.py)"
 /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/install_smoke_test.py \
   --junitxml="$results/pytest/install_smoke.xml" || status=1
