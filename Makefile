@@ -34,14 +34,17 @@ run: build
 
 # The run report of a recorded run (make run RECORD=1 RUN=name): runs/<name>/report/.
 # RUN reaches the shell through the environment, so no name can break the quoting; the
-# report reads the bag with the rosbag Python API and needs no build.
+# report reads the bag with the rosbag Python API and needs no build. rosbag record writes
+# run.bag.active and renames it when it stops: a killed recording leaves only that file.
 report: export REPORT_RUN := $(RUN)
 report: deps
-	@run_dir="$${RUNS_ROOT:-runs}/$$REPORT_RUN"; \
+	@run_dir="$${RUNS_ROOT:-runs}/$$REPORT_RUN"; bag="$$run_dir/run.bag"; \
 	if [ -z "$$REPORT_RUN" ]; then echo "make report: give RUN=<name of a folder of $${RUNS_ROOT:-runs}/>" >&2; exit 2; fi; \
 	if [ ! -d "$$run_dir" ]; then echo "make report: no run folder $$run_dir (RUN=$$REPORT_RUN)" >&2; exit 2; fi; \
-	if [ ! -f "$$run_dir/run.bag" ]; then echo "make report: $$run_dir has no run.bag (record one with make run RECORD=1 RUN=$$REPORT_RUN)" >&2; exit 2; fi; \
-	/usr/bin/python3 scripts/run_report_bag.py "$$run_dir/run.bag"
+	if [ ! -f "$$bag" ] && [ -f "$$bag.active" ]; then \
+	  echo "make report: $$run_dir has no run.bag but run.bag.active (its recording never ended cleanly): reading that" >&2; bag="$$bag.active"; fi; \
+	if [ ! -f "$$bag" ]; then echo "make report: $$run_dir has no run.bag (record one with make run RECORD=1 RUN=$$REPORT_RUN)" >&2; exit 2; fi; \
+	/usr/bin/python3 scripts/run_report_bag.py "$$bag"
 
 # The learning study (docs/results/learning_study.md) and the paper's Table 2 experiment
 # (docs/results/reproduce.md): every run through the whole stack, N at a time, resumable.

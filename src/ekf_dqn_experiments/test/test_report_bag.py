@@ -240,3 +240,34 @@ def test_every_module_but_the_bag_reader_imports_without_ros():
     learning = os.path.join(os.path.dirname(os.path.dirname(src)), 'ekf_dqn_learning', 'src')
     subprocess.run([sys.executable, '-c', code], check=True,
                    env=dict(os.environ, PYTHONPATH=src + os.pathsep + learning))
+
+
+def make_report(runs_root, name):
+    proc = subprocess.run(['make', '--no-print-directory', 'report', 'RUN=' + name],
+                          cwd=os.path.dirname(os.path.dirname(os.path.dirname(
+                              os.path.dirname(os.path.abspath(__file__))))),
+                          env=dict(os.environ, RUNS_ROOT=str(runs_root)),
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    return proc.returncode, proc.stdout, proc.stderr
+
+
+def test_make_report_refuses_a_missing_run_or_bag_by_name(tmp_path):
+    code, _, err = make_report(tmp_path, '')
+    assert code == 2 and 'make report: give RUN=' in err
+    code, _, err = make_report(tmp_path, 'no "such" run')
+    assert code == 2 and 'make report: no run folder %s/no "such" run' % tmp_path in err
+    (tmp_path / 'bagless').mkdir()
+    code, _, err = make_report(tmp_path, 'bagless')
+    assert code == 2 and 'bagless has no run.bag' in err
+
+
+def test_make_report_reads_the_active_bag_a_killed_recorder_leaves(tmp_path):
+    run = copy_run(tmp_path / 'killed')
+    bag = os.path.join(run, 'run.bag')
+    with open(bag, 'r+b') as stream:
+        stream.truncate(int(os.path.getsize(bag) * 0.6))
+    os.replace(bag, bag + '.active')
+    code, out, err = make_report(tmp_path, 'killed')
+    assert code == 0, err
+    assert 'has no run.bag but run.bag.active' in err and 'has no index' in err
+    assert os.path.isfile(os.path.join(run, 'report', 'index.html'))

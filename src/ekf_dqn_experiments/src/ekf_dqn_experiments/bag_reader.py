@@ -17,12 +17,11 @@ class BagError(Exception):
 
 class BagReading:
     """What was read: `messages[topic]` = [(receive time ns, message), ...] in bag order,
-    the topics' types, and `warnings` (sentences) about what could not be read."""
+    and `warnings` (sentences) about what could not be read."""
 
     def __init__(self, path):
         self.path = path
         self.messages = {}
-        self.types = {}
         self.warnings = []
         self.reindexed = False
 
@@ -42,7 +41,7 @@ class _NoTruncate(io.BufferedReader):
 
 
 def _normal_name(topic):
-    # rosbag record resolves relative names in the root namespace: "/gps/fix".
+    # rosbag record stores the names it was given: "gps/fix" relative, "/clock" absolute.
     return topic[1:] if topic.startswith('/') else topic
 
 
@@ -92,7 +91,7 @@ def _reindex(bag, stream, reading, total):
     except (rosbag.ROSBagException, OSError, ValueError) as exc:
         reading.warnings.append('%s: indexing stopped early (%s)' % (reading.path, exc))
     readable = stream.readable_bytes if stream.readable_bytes is not None else total
-    if not bag._chunks:
+    if not bag.get_message_count():
         raise BagError('%s: no index and no complete chunk in its %d bytes (the recording '
                        'was cut before its first chunk was written)' % (reading.path, total))
     reading.warnings.append(
@@ -107,8 +106,6 @@ def _read_messages(bag, reading, topics):
     import genpy
     import rosbag
     wanted = None if topics is None else {'/' + _normal_name(t) for t in topics} | set(topics)
-    for info in bag._connections.values():
-        reading.types[_normal_name(info.topic)] = info.datatype
     count = 0
     try:
         for topic, message, stamp in bag.read_messages(topics=wanted):

@@ -74,9 +74,12 @@ def build_report(bag_path, run_dir, out_dir, worlds_dir, episodes_text=None, wor
     reading = read_bag(bag_path, topics=list(records.TOPICS))
     topics = BagTopics(reading, enu)
     notes = folder.warnings + reading.warnings + topics.notes
-    if world and world.get('people'):
-        notes.append('people positions are not recorded in the bag: the maps show each '
-                     "person's path from the world file (dotted) and its first waypoint")
+    walkers = [p for p in (world or {}).get('people') or []
+               if isinstance(p, dict) and p.get('mode', 'static') != 'static']
+    if walkers:
+        notes.append('people positions are not recorded in the bag: the maps show the path '
+                     'of each walking person (%s) from the world file (dotted) and its first '
+                     'waypoint' % ', '.join(str(p.get('name', '?')) for p in walkers))
     bag_episodes = episode_split.split(topics.mission)
     notes += episode_split.match(bag_episodes, topics.summaries, folder.rows)
     by_csv = {e.csv_episode: e for e in bag_episodes if e.csv_episode is not None}
