@@ -190,6 +190,35 @@ def test_a_truncated_bag_is_read_up_to_the_cut_with_a_warning(tmp_path):
         assert os.path.isfile(os.path.join(run, 'report', src))
 
 
+KILLED_WRITER = """
+import os, sys, rosbag
+with rosbag.Bag(sys.argv[1]) as bag_in:
+    out = rosbag.Bag(sys.argv[2], 'w', compression=rosbag.Compression.LZ4,
+                     chunk_threshold=8 * 1024)
+    for i, (topic, message, stamp) in enumerate(bag_in.read_messages()):
+        out.write(topic, message, stamp)
+        if i == int(sys.argv[3]):
+            out._file.flush()
+            os._exit(0)  # as a SIGKILL: no index, the chunk being written left open
+"""
+
+
+def test_a_bag_whose_writer_died_mid_chunk_is_read_to_its_last_whole_chunk(tmp_path):
+    run = copy_run(tmp_path / 'run')
+    bag = os.path.join(run, 'run.bag')
+    subprocess.run([sys.executable, '-c', KILLED_WRITER, bag, bag + '.active', '1050'],
+                   check=True)
+    os.replace(bag + '.active', bag)
+    code, _, err = report(bag)
+    assert code == 0, err
+    assert 'has no index (its recording was cut short)' in err
+    with open(os.path.join(run, 'report', 'report.json')) as stream:
+        drawn = [e['episode'] for e in json.load(stream)['episodes']]
+    # 1050 of 1204 messages (about 8 a tick): the first two episodes (ticks 0-119 of
+    # 151) are whole, the third is not.
+    assert drawn == [0, 1]
+
+
 def test_a_bag_cut_before_its_first_chunk_is_refused_by_name(tmp_path):
     run = copy_run(tmp_path / 'run')
     bag = os.path.join(run, 'run.bag')
