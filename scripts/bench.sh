@@ -15,6 +15,11 @@ section() { printf '\n== %s\n' "$1"; }
 section "simulator core (target >= 10000 ticks/s without camera, >= 400 with 80x60 camera)"
 "$lib/ekf_dqn_sim/sim_bench" config/worlds/track.yaml 20000 4000 | tee "$out/sim.txt" || status=1
 
+section "simulator core with people, camera off (targets: >= 10000 ticks/s with the crowd scenario's 8 social walkers, >= 1000 with 100 people)"
+crowd=$(/usr/bin/python3 scripts/safety_suite.py --worlds-only | grep '/crowd.yaml$')
+"$lib/ekf_dqn_sim/sim_bench" "$crowd" 20000 1 | grep -v "core + camera" || status=1
+"$lib/ekf_dqn_sim/sim_bench" --people 100 config/worlds/track.yaml 2000 || status=1
+
 section "simulator through ROS, lockstep with a C++ echo (target >= 1000 ticks/s), ping-pong, peak RSS"
 /usr/bin/python3 src/ekf_dqn_sim/bench/lockstep_bench.py --ticks 5000 || status=1
 

@@ -112,6 +112,8 @@ def main(argv=None):
     parser.add_argument('--first-port', type=int, default=FIRST_PORT)
     parser.add_argument('--report-only', action='store_true',
                         help='only write the report from the finished runs')
+    parser.add_argument('--worlds-only', action='store_true',
+                        help='only compose and check the scenario worlds (<runs_root>/worlds/)')
     args = parser.parse_args(argv)
     if args.jobs < 1:
         parser.error('--jobs must be >= 1')
@@ -121,17 +123,24 @@ def main(argv=None):
         print('safety_suite: %s' % exc, file=sys.stderr)
         return 2
     start = time.monotonic()
+    if args.worlds_only:
+        print('\n'.join(compose_worlds(suite)))
+        return 0
     if not args.report_only:
         compose_worlds(suite)
-        train = [TrainTask(suite, p, seed) for p in suite.policies for seed in p.seeds]
-        code, _, _ = run_pool(train, args.jobs, 'safety suite: policies', args.first_port)
-        if code:
-            return code
-        evals = [EvalTask(suite, s, p, seed, setting) for s in suite.scenarios
-                 for p in suite.policies for seed in p.seeds for setting in ss.SETTINGS]
-        code, _, _ = run_pool(evals, args.jobs, 'safety suite: evaluations', args.first_port)
-        if code:
-            return code
+        # Policy by policy, so the first policy's table is complete before the next trains.
+        for p in suite.policies:
+            train = [TrainTask(suite, p, seed) for seed in p.seeds]
+            code, _, _ = run_pool(train, args.jobs, 'safety suite: policy %s' % p.name,
+                                  args.first_port)
+            if code:
+                return code
+            evals = [EvalTask(suite, s, p, seed, setting) for s in suite.scenarios
+                     for seed in p.seeds for setting in ss.SETTINGS]
+            code, _, _ = run_pool(evals, args.jobs, 'safety suite: %s on every scenario'
+                                  % p.name, args.first_port)
+            if code:
+                return code
         print('safety suite ran in %s' % format_duration(time.monotonic() - start), flush=True)
     write_report(suite, argv)
     return 0

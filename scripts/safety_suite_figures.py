@@ -125,7 +125,7 @@ def scenario_figure(suite, scenario, results, path):
         draw_episode(ax, world, chosen[0], chosen[1], '%s, %s seed %d (last %.0f s)' % (
             ss.SETTING_TITLES[setting], headline.name, chosen[2], WINDOW_S))
     ax = axes[2]
-    for policy in suite.policies:
+    for policy in [p for p in suite.policies if p.name in results]:
         for setting, style in zip(ss.SETTINGS, ('--', '-')):
             values = np.sort(results[policy.name][scenario.name][setting]['min_separation_m'])
             if len(values):

@@ -32,7 +32,7 @@ def change(reduction, p):
 
 
 def scenario_section(suite, scenario, results, figure):
-    policies = suite.policies
+    policies = [p for p in suite.policies if p.name in results]
     head = '| | ' + ' | '.join('%s, %s' % (p.name, ss.SETTING_TITLES[s])
                                for p in policies for s in ss.SETTINGS) + ' |'
     lines = ['### %s: %s' % (scenario.name, scenario.description), '',
@@ -96,7 +96,9 @@ def markdown(suite, results, training, figures, command):
             p.name, len(p.seeds), p.episodes_on(suite.scenarios[0])) for p in suite.policies)),
         '',
         'Policies (EKF-DQN(1), default config, report seeds):', '']
-    parts += ['- `%s`: %s.' % (p.name, p.label) for p in suite.policies]
+    unfinished = ' Not in the tables: its evaluations are not finished.'
+    parts += ['- `%s`: %s.%s' % (p.name, p.label, '' if p.name in results else unfinished)
+              for p in suite.policies]
     parts += ['', '## Summary: the policy %s' % suite.policies[0].label, '',
               summary_table(suite, results), '',
               '## The policies', '', training_table(suite, training), '',

@@ -287,10 +287,19 @@ def pooled_rows(suite, scenario, policy, setting):
     return rows
 
 
+def evaluated(suite, policy):
+    """Every greedy evaluation of `policy` is finished."""
+    return all(eval_complete(suite.eval_dir(s, policy, seed, setting), policy.episodes_on(s))
+               for s in suite.scenarios for seed in policy.seeds for setting in SETTINGS)
+
+
 def suite_results(suite):
-    """{policy: {scenario: {setting: metrics, 'comparison': ...}}} from the run folders."""
+    """{policy: {scenario: {setting: metrics, 'comparison': ...}}} from the run folders, for
+    the policies whose every evaluation is finished."""
     out = {}
     for policy in suite.policies:
+        if not evaluated(suite, policy):
+            continue
         per = {}
         for scenario in suite.scenarios:
             cell = {s: cell_metrics(pooled_rows(suite, scenario, policy, s)) for s in SETTINGS}
@@ -316,5 +325,7 @@ def summary_json(suite, results, headline, command, root):
         'headline_policy': headline,
         'scenarios': cells(results[headline]),
         'policies': {p.name: {'label': p.label, 'seeds': p.seeds,
-                              'scenarios': cells(results[p.name])} for p in suite.policies},
+                              'scenarios': cells(results[p.name])}
+                     for p in suite.policies if p.name in results},
+        'not_evaluated': [p.name for p in suite.policies if p.name not in results],
     }
