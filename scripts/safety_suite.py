@@ -153,8 +153,12 @@ def policy_training(suite):
         train, greedy = [], []
         for seed in p.seeds:
             folder = suite.policy_dir(p, seed)
-            train.append(100.0 * (read_json(os.path.join(folder, 'summary.json')) or {})
-                         .get('success_rate', float('nan')))
+            summary = read_json(os.path.join(folder, 'summary.json')) or {}
+            if summary.get('status') != 'completed':  # an interrupted training says nothing yet
+                train.append(float('nan'))
+                greedy.append(float('nan'))
+                continue
+            train.append(100.0 * summary.get('success_rate', float('nan')))
             greedy.append(100.0 * (read_json(os.path.join(folder, 'eval_summary.json')) or {})
                           .get('success_rate', float('nan')))
         out[p.name] = {'training_success_pct': train, 'greedy_success_own_world_pct': greedy}

@@ -20,6 +20,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 from ekf_dqn_learning import safety_suite as ss  # noqa: E402
 from ekf_dqn_learning.plots import draw_world  # noqa: E402
 
+TOPICS = ['mission/status', 'ground_truth/odom', 'ground_truth/people']  # as recorded
 WINDOW_S = 8.0  # seconds of path before the contact (or the closest pass) that are drawn
 
 
@@ -36,7 +37,7 @@ def read_episodes(bag_path):
     try:
         with rosbag.Bag(bag_path) as bag:
             for topic, msg, _ in bag.read_messages(
-                    topics=['/mission/status', '/ground_truth/odom', '/ground_truth/people']):
+                    topics=TOPICS + ['/' + t for t in TOPICS]):
                 stamp = msg.header.stamp.to_nsec()
                 pending.append((_topic(topic), stamp, msg))
                 if _topic(topic) == 'mission/status':
