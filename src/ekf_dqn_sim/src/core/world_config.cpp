@@ -22,7 +22,7 @@ constexpr double kMaxLength = 100.0;                        // m, box side, targ
 constexpr double kMaxHeight = 10.0;                         // m, box and person height
 constexpr double kMaxAngle = 2.0 * 3.14159265358979323846;  // rad, |yaw| and |theta|
 constexpr double kMaxRandomXy = 10.0;  // m, half-width of the randomised start box
-// People per world: the simulator keeps >= 1,000 ticks/s with this many (README, `sim_bench
+// People per world: about 1,500 ticks/s with this many social people (README, `sim_bench
 // --people`); a crowd larger than that is a typo or needs another simulator.
 constexpr size_t kMaxPeople = 100;
 constexpr double kPi = 3.14159265358979323846;
