@@ -12,7 +12,7 @@ import unittest
 
 import rospy
 import rostest
-from ekf_dqn_msgs.msg import MissionStatus
+from ekf_dqn_msgs.msg import MissionStatus, People
 from ekf_dqn_msgs.srv import ResetEpisode, ResetEpisodeRequest
 from geometry_msgs.msg import PoseWithCovarianceStamped, TwistStamped
 from nav_msgs.msg import Odometry
@@ -21,7 +21,7 @@ from sensor_msgs.msg import Imu, NavSatFix, PointCloud2
 
 TOPICS = {'gps/fix': NavSatFix, 'imu/data': Imu, 'wheel_odom': Odometry,
           'sonar': PointCloud2, 'ground_truth/odom': Odometry,
-          'initialpose': PoseWithCovarianceStamped}
+          'ground_truth/people': People, 'initialpose': PoseWithCovarianceStamped}
 GUARD = 30.0  # s; only reached when something is broken
 
 
