@@ -170,6 +170,9 @@ def write_report(suite, argv):
     from safety_suite_figures import scenario_figure
 
     results = ss.suite_results(suite)
+    if suite.policies[0].name not in results:
+        sys.exit('safety_suite: the evaluations of policy %r are not finished; run '
+                 'make safety-scenario first' % suite.policies[0].name)
     training = policy_training(suite)
     command = ' '.join(['scripts/safety_suite.py'] + list(sys.argv[1:] if argv is None else argv))
     figures = os.path.join(suite.results, 'safety_suite')
