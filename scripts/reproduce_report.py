@@ -56,13 +56,26 @@ def main(argv=None):
     figures = write_figures(spec, out, os.path.join(args.root, 'config', 'worlds'))
     write_text(os.path.join(out, 'reproduce.md'),
                reproduce_markdown(spec, sweep, figures, n_resamples=args.resamples))
-    data = report_data(spec, sweep, figures, n_resamples=args.resamples)
+    data = relative_to(report_data(spec, sweep, figures, n_resamples=args.resamples), args.root)
     write_text(os.path.join(out, 'table2.json'),
                json.dumps(json_safe(data), indent=2, sort_keys=True) + '\n')
     print('wrote %s' % os.path.join(out, 'reproduce.md'))
     for name, entry in sorted(figures.items()):
         print('  %s: %s' % (name, entry.get('path') or 'missing (%s)' % entry['missing']))
     return 0
+
+
+def relative_to(value, root):
+    """`value` with every absolute path under `root` made relative to it: a committed results
+    file must not hold the paths of the machine that wrote it."""
+    if isinstance(value, dict):
+        return {k: relative_to(v, root) for k, v in value.items()}
+    if isinstance(value, list):
+        return [relative_to(v, root) for v in value]
+    if isinstance(value, str) and os.path.isabs(value) and \
+            os.path.commonpath([value, os.path.abspath(root)]) == os.path.abspath(root):
+        return os.path.relpath(value, root)
+    return value
 
 
 if __name__ == '__main__':
