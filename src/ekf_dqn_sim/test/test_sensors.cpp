@@ -1,8 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
+#include "ekf_dqn_sim/camera.h"
+#include "ekf_dqn_sim/geometry.h"
+#include "ekf_dqn_sim/physics_world.h"
 #include "ekf_dqn_sim/simulator.h"
 #include "test_helpers.h"
 
@@ -129,6 +134,79 @@ TEST(Sonar, FrontSonarsSeeAWallAtKnownRange) {
     EXPECT_NEAR(s.range[i], expected, 1e-3) << "sonar " << i;
   }
   for (int i : {9, 10, 11, 12, 13, 14}) EXPECT_DOUBLE_EQ(s.range[i], 5.0) << "sonar " << i;
+}
+
+TEST(Sonar, EchoesOffAPersonAtTheCrossSectionOfItsHeight) {
+  WorldConfig w = test::openWorld();
+  PersonSpec p;
+  p.name = "standing";
+  p.path = {{2.0, 0.0}};  // radius 0.2, 1.75 m tall
+  w.people.push_back(p);
+  const RayCaster rays(w, CameraConfig{});
+  // At 0.19 m the ray cuts the lower cap, a circle of radius sqrt(0.2^2 - 0.01^2).
+  EXPECT_NEAR(rays.horizontalRange(0, 0, 0.19, 1, 0, 5.0), 2.0 - std::sqrt(0.04 - 0.0001), 1e-12);
+  EXPECT_NEAR(rays.horizontalRange(0, 0, 1.0, 1, 0, 5.0), 1.8, 1e-12);
+  EXPECT_EQ(rays.horizontalRange(0, 0, 1.8, 1, 0, 5.0), -1.0);   // over the head
+  EXPECT_EQ(rays.horizontalRange(0, 0, 1.0, 1, 0, 1.5), -1.0);   // beyond the range
+  EXPECT_EQ(rays.horizontalRange(0, 0, 1.0, -1, 0, 5.0), -1.0);  // behind the origin
+}
+
+// Random horizontal rays through yawed crates and people, at a cap's height and at the
+// cylinder's: the echo lies on a surface and every point before it is free (marched at
+// 5 mm), and a miss is free all the way. Against the Bullet ray test the sonar used before:
+// where both see the same surface they agree to a millimetre; Bullet's convex cast also
+// reports echoes up to a few centimetres off a surface, which is why it is not the reference.
+TEST(Sonar, ExactRaysHitTheFirstSurfaceAndAgreeWithBullet) {
+  WorldConfig w = test::openWorld();
+  Rng rng(11);
+  std::uniform_real_distribution<double> u(-4.0, 4.0), yaw(-3.14, 3.14);
+  for (int i = 0; i < 8; ++i) {
+    BoxSpec b = test::box("crate" + std::to_string(i), u(rng), u(rng), 0.6, 0.4, 0.5);
+    b.yaw = yaw(rng);
+    w.boxes.push_back(b);
+    PersonSpec p;
+    p.name = "person" + std::to_string(i);
+    p.path = {{u(rng), u(rng)}};
+    w.people.push_back(p);
+  }
+  const RayCaster rays(w, CameraConfig{});
+  const PhysicsWorld bullet(w, RobotParams{});
+  // Surface distance of p to everything the ray at height z can hit (<= 0 inside).
+  auto clearance = [&](const Vec2& p, double z) {
+    double best = 1e9;
+    for (const auto& b : w.boxes)
+      if (z <= b.size_z) best = std::min(best, circleBoxDistance(p, b));
+    for (const auto& q : w.people) {
+      const double cap = z < q.radius ? q.radius - z : 0.0;
+      best = std::min(best, std::hypot(p.x - q.path[0].x, p.y - q.path[0].y) -
+                                std::sqrt(q.radius * q.radius - cap * cap));
+    }
+    return best;
+  };
+  std::vector<double> gaps;
+  int hits = 0, misses = 0;
+  for (int k = 0; k < 600; ++k) {
+    const double ox = u(rng), oy = u(rng), z = k % 2 ? 0.19 : 0.45, a = yaw(rng);
+    const double dx = std::cos(a), dy = std::sin(a);
+    if (clearance({ox, oy}, z) <= 0.0) continue;  // starts inside something
+    const double exact = rays.horizontalRange(ox, oy, z, dx, dy, 5.0);
+    const double free_to = exact < 0.0 ? 5.0 : exact;
+    for (double s = 0.0; s < free_to - 1e-6; s += 0.005)
+      ASSERT_GT(clearance({ox + s * dx, oy + s * dy}, z), 0.0) << "ray " << k << " at " << s;
+    if (exact < 0.0) {
+      ++misses;
+      continue;
+    }
+    ++hits;
+    ASSERT_NEAR(clearance({ox + exact * dx, oy + exact * dy}, z), 0.0, 1e-9) << "ray " << k;
+    const double reference = bullet.rayDistance(ox, oy, z, ox + 5 * dx, oy + 5 * dy, z);
+    if (reference >= 0.0) gaps.push_back(std::abs(exact - reference));
+  }
+  EXPECT_GT(hits, 100);
+  EXPECT_GT(misses, 100);
+  std::sort(gaps.begin(), gaps.end());
+  EXPECT_LT(gaps[gaps.size() / 2], 1e-3);
+  EXPECT_LT(gaps[gaps.size() * 9 / 10], 0.03);
 }
 
 TEST(Rates, GpsAtFiveHertzEverythingElseEveryTick) {

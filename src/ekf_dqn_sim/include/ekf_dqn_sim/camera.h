@@ -47,6 +47,11 @@ class RayCaster {
   // there or -1: the ground truth the safety classifier's labels come from.
   void render(const Pose2D& robot, RgbdFrame& out,
               std::vector<int16_t>* person_mask = nullptr) const;
+  // Distance from (ox, oy) at height z along the unit direction (dx, dy) to the first box
+  // or person, or -1 when none lies within max_range: the sonar's echo, exact and a few
+  // hundred times cheaper than a Bullet ray test against a capsule.
+  double horizontalRange(double ox, double oy, double z, double dx, double dy,
+                         double max_range) const;
 
  private:
   struct Box {

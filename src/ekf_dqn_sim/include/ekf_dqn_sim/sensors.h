@@ -145,7 +145,8 @@ struct SonarScan {
   std::array<double, 16> range{};  // m; max_range when nothing echoes
 };
 
-// ray(from_xyz, to_xyz) -> hit distance or -1, implemented with Bullet ray tests.
+// ray(origin x, y, height z, unit direction dx, dy, max_range) -> distance to the first
+// echo or -1 (RayCaster::horizontalRange).
 using RayFn = std::function<double(double, double, double, double, double, double)>;
 
 class SonarModel {

@@ -59,6 +59,13 @@ struct RobotBody {
   Vec2 velocity;
 };
 
+// The robot's footprint now and robot_lookahead seconds ahead along its velocity, worked
+// out once per substep for everyone.
+struct RobotShapes {
+  RobotShapes(const RobotBody& robot, double lookahead);
+  BoxShape now, later;
+};
+
 std::vector<BoxShape> boxShapes(const std::vector<BoxSpec>& boxes);
 
 // Acceleration of walkers[self]: toward `desired_velocity` within the relaxation time, away
@@ -66,7 +73,7 @@ std::vector<BoxShape> boxShapes(const std::vector<BoxSpec>& boxes);
 // the direction the person looks in (unit, or zero: looks everywhere).
 Vec2 socialAcceleration(size_t self, const std::vector<Walker>& walkers,
                         const Vec2& desired_velocity, const Vec2& heading, double attention,
-                        const std::vector<BoxShape>& boxes, const RobotBody* robot,
+                        const std::vector<BoxShape>& boxes, const RobotShapes* robot,
                         const SocialForceParams& p);
 
 // Moves a walker by its velocity over dt and takes it out of any box it would enter

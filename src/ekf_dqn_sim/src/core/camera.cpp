@@ -29,6 +29,53 @@ struct Span {
   int index;
 };
 
+// Where the horizontal ray (ox, oy) + s (dx, dy) enters and leaves a yawed box footprint
+// (centre cx, cy; cos c, sin s of its yaw; half sizes hx, hy), and the face it enters
+// through; false when it misses or the footprint lies behind the origin.
+struct Crossing {
+  double s_in, s_out;
+  int axis;
+  double sign;
+};
+
+bool crossFootprint(double cx, double cy, double c, double s, double hx, double hy, double ox,
+                    double oy, double dx, double dy, Crossing* out) {
+  const double rx = ox - cx, ry = oy - cy;
+  const double lo[2] = {c * rx + s * ry, -s * rx + c * ry};
+  const double ld[2] = {c * dx + s * dy, -s * dx + c * dy};
+  const double he[2] = {hx, hy};
+  double s_in = -kInf, s_out = kInf;
+  int axis = 0;
+  double sign = 1.0;
+  for (int a = 0; a < 2; ++a) {
+    if (std::abs(ld[a]) < 1e-12) {
+      if (std::abs(lo[a]) > he[a]) return false;
+      continue;
+    }
+    double t1 = (-he[a] - lo[a]) / ld[a], t2 = (he[a] - lo[a]) / ld[a];
+    double sg = -1.0;  // entering through the -axis face
+    if (t1 > t2) std::swap(t1, t2), sg = 1.0;
+    if (t1 > s_in) s_in = t1, axis = a, sign = sg;
+    s_out = std::min(s_out, t2);
+  }
+  if (s_out < std::max(s_in, 0.0)) return false;
+  *out = {s_in, s_out, axis, sign};
+  return true;
+}
+
+// The same for a circle of radius r at (x, y); dd = dx^2 + dy^2.
+bool crossCircle(double x, double y, double r, double ox, double oy, double dx, double dy,
+                 double dd, double* s_in, double* s_out) {
+  const double rx = ox - x, ry = oy - y;
+  const double bq = rx * dx + ry * dy, cq = rx * rx + ry * ry - r * r;
+  const double disc = bq * bq - dd * cq;
+  if (disc < 0) return false;
+  const double sq = std::sqrt(disc);
+  *s_in = (-bq - sq) / dd;
+  *s_out = (-bq + sq) / dd;
+  return *s_out >= 0;
+}
+
 }  // namespace
 
 Intrinsics cameraIntrinsics(const CameraConfig& c) {
@@ -82,41 +129,19 @@ void RayCaster::render(const Pose2D& robot, RgbdFrame& out,
     spans.clear();
     for (size_t i = 0; i < boxes_.size(); ++i) {
       const Box& b = boxes_[i];
-      const double rx = ox - b.cx, ry = oy - b.cy;
-      const double lo[2] = {b.c * rx + b.s * ry, -b.s * rx + b.c * ry};
-      const double ld[2] = {b.c * dx + b.s * dy, -b.s * dx + b.c * dy};
-      const double he[2] = {b.hx, b.hy};
-      double s_in = -kInf, s_out = kInf;
-      int axis = 0;
-      double sign = 1.0;
-      bool miss = false;
-      for (int a = 0; a < 2 && !miss; ++a) {
-        if (std::abs(ld[a]) < 1e-12) {
-          miss = std::abs(lo[a]) > he[a];
-          continue;
-        }
-        double t1 = (-he[a] - lo[a]) / ld[a], t2 = (he[a] - lo[a]) / ld[a];
-        double sg = -1.0;  // entering through the -axis face
-        if (t1 > t2) std::swap(t1, t2), sg = 1.0;
-        if (t1 > s_in) s_in = t1, axis = a, sign = sg;
-        s_out = std::min(s_out, t2);
-      }
-      if (miss || s_out < std::max(s_in, 0.0)) continue;
+      Crossing x;
+      if (!crossFootprint(b.cx, b.cy, b.c, b.s, b.hx, b.hy, ox, oy, dx, dy, &x)) continue;
       // Face normal back to the map frame.
-      const double lnx = axis == 0 ? sign : 0.0, lny = axis == 1 ? sign : 0.0;
+      const double lnx = x.axis == 0 ? x.sign : 0.0, lny = x.axis == 1 ? x.sign : 0.0;
       spans.push_back(
-          {s_in, s_out, b.c * lnx - b.s * lny, b.s * lnx + b.c * lny, 0, static_cast<int>(i)});
+          {x.s_in, x.s_out, b.c * lnx - b.s * lny, b.s * lnx + b.c * lny, 0, static_cast<int>(i)});
     }
     const double dd = dx * dx + dy * dy;
     for (size_t i = 0; i < people_.size(); ++i) {
       const Capsule& p = people_[i];
+      double s_in, s_out;
+      if (!crossCircle(p.x, p.y, p.r, ox, oy, dx, dy, dd, &s_in, &s_out)) continue;
       const double rx = ox - p.x, ry = oy - p.y;
-      const double bq = rx * dx + ry * dy, cq = rx * rx + ry * ry - p.r * p.r;
-      const double disc = bq * bq - dd * cq;
-      if (disc < 0) continue;
-      const double sq = std::sqrt(disc);
-      const double s_in = (-bq - sq) / dd, s_out = (-bq + sq) / dd;
-      if (s_out < 0) continue;
       spans.push_back(
           {s_in, s_out, (rx + s_in * dx) / p.r, (ry + s_in * dy) / p.r, 1, static_cast<int>(i)});
     }
@@ -205,6 +230,28 @@ void RayCaster::render(const Pose2D& robot, RgbdFrame& out,
       out.rgb[idx * 3 + 2] = color[2];
     }
   }
+}
+
+double RayCaster::horizontalRange(double ox, double oy, double z, double dx, double dy,
+                                  double max_range) const {
+  double best = kInf;
+  for (const Box& b : boxes_) {
+    if (z < 0.0 || z > b.hz) continue;
+    Crossing x;
+    if (crossFootprint(b.cx, b.cy, b.c, b.s, b.hx, b.hy, ox, oy, dx, dy, &x))
+      best = std::min(best, std::max(x.s_in, 0.0));
+  }
+  const double dd = dx * dx + dy * dy;
+  for (const Capsule& p : people_) {
+    if (z < 0.0 || z > p.h) continue;
+    // Below the cylinder part (or above it) the ray cuts a cap: a narrower circle.
+    const double into_cap = z < p.r ? p.r - z : z > p.h - p.r ? z - (p.h - p.r) : 0.0;
+    double s_in, s_out;
+    if (crossCircle(p.x, p.y, std::sqrt(p.r * p.r - into_cap * into_cap), ox, oy, dx, dy, dd, &s_in,
+                    &s_out))
+      best = std::min(best, std::max(s_in, 0.0));
+  }
+  return best <= max_range ? best : -1.0;
 }
 
 void applyDepthNoise(RgbdFrame& frame, const CameraConfig& cam, Rng& rng) {

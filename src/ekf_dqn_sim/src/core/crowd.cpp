@@ -9,10 +9,10 @@
 namespace ekf_dqn_sim {
 namespace {
 
-Vec2 unit(double x, double y) {
-  const double n = std::hypot(x, y);
-  return n > 1e-9 ? Vec2{x / n, y / n} : Vec2{};
-}
+// (x, y) / n where n = |(x, y)| is known already; zero for a null vector.
+Vec2 scaled(double x, double y, double n) { return n > 1e-9 ? Vec2{x / n, y / n} : Vec2{}; }
+
+Vec2 unit(double x, double y) { return scaled(x, y, std::hypot(x, y)); }
 
 }  // namespace
 
@@ -109,30 +109,32 @@ Vec2 Crowd::desiredVelocity(size_t i, SocialState& s, double dt, const RobotBody
   }
   if (s.finished) return {};
   const Vec2& goal = p.path[s.target];
-  if (std::hypot(goal.x - at.x, goal.y - at.y) < params_.arrive_distance) {
+  const double left = std::hypot(goal.x - at.x, goal.y - at.y);
+  if (left < params_.arrive_distance) {
     advanceWaypoint(i, s);
     s.waiting = p.social.wait;
     return {};
   }
   // Slowing down into a waypoint where the person will stand, as people do, instead of
   // overshooting it by a relaxation time's worth of walking.
-  const double left = std::hypot(goal.x - at.x, goal.y - at.y);
   const bool stops_there =
       p.social.wait > 0.0 || (p.social.route == Route::kOnce && s.target + 1 == p.path.size());
   const double speed = stops_there ? std::min(p.speed, left / (2.0 * params_.relaxation)) : p.speed;
-  const Vec2 e = unit(goal.x - at.x, goal.y - at.y);
+  const Vec2 e = scaled(goal.x - at.x, goal.y - at.y, left);
   return {e.x * speed, e.y * speed};
 }
 
 void Crowd::stepSocial(double dt, const RobotBody& robot) {
   std::vector<Vec2> accel(social_.size());
+  const RobotShapes seen(robot, params_.robot_lookahead);
   for (size_t k = 0; k < social_.size(); ++k) {
     const size_t i = social_[k];
     const Vec2 desired = desiredVelocity(i, state_[i], dt, robot);
     const Vec2& v = walkers_[i].velocity;
-    const Vec2 heading = std::hypot(v.x, v.y) > 0.05 ? unit(v.x, v.y) : unit(desired.x, desired.y);
+    const double walking = std::hypot(v.x, v.y);
+    const Vec2 heading = walking > 0.05 ? scaled(v.x, v.y, walking) : unit(desired.x, desired.y);
     accel[k] = socialAcceleration(i, walkers_, desired, heading, people_[i].social.attention,
-                                  shapes_, &robot, params_);
+                                  shapes_, &seen, params_);
   }
   // Every force above saw the same instant; now everyone moves.
   for (size_t k = 0; k < social_.size(); ++k) {

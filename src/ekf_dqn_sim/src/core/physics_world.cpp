@@ -62,6 +62,9 @@ PhysicsWorld::PhysicsWorld(const WorldConfig& w, const RobotParams& r)
     : impl_(std::make_unique<Impl>()) {
   auto& im = *impl_;
   im.world.setGravity(btVector3(0, 0, 0));
+  // Walls and obstacles never move: their bounding boxes are computed once when added
+  // instead of at every substep (people and the robot never sleep, so theirs still are).
+  im.world.setForceUpdateAllAabbs(false);
   const int all = kGroupStatic | kGroupRobot | kGroupPerson;
   for (const auto& b : w.boxes) {
     btTransform tf(btQuaternion(btVector3(0, 0, 1), b.yaw),

@@ -184,8 +184,7 @@ std::optional<SonarScan> SonarModel::measure(const Pose2D& truth, const RayFn& r
     for (int k = 0; k < n; ++k) {
       const double off = n == 1 ? 0.0 : (k / double(n - 1) - 0.5) * c_.beam_width_deg * kDeg;
       const double a = truth.theta + m.yaw + off;
-      const double d = ray(ox, oy, c_.height, ox + c_.max_range * std::cos(a),
-                           oy + c_.max_range * std::sin(a), c_.height);
+      const double d = ray(ox, oy, c_.height, std::cos(a), std::sin(a), c_.max_range);
       if (d >= 0.0) best = std::min(best, d);
     }
     const double noise = gauss(rng_, c_.sigma);

@@ -237,7 +237,7 @@ void Simulator::measure(const BodyTwist& previous) {
   if (cfg_.sonar.enabled && k % sonar_every_ == 0) {
     out_.sonar = sonar_.measure(out_.truth,
                                 [this](double a, double b, double c, double d, double e, double f) {
-                                  return physics_.rayDistance(a, b, c, d, e, f);
+                                  return caster_.horizontalRange(a, b, c, d, e, f);
                                 });
   }
   out_.camera_due = cfg_.camera.enabled && k % camera_every_ == 0;

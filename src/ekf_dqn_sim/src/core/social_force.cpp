@@ -79,6 +79,11 @@ Vec2 BoxShape::closest(const Vec2& p) const {
   return {center.x + c * lx - s * ly, center.y + s * lx + c * ly};
 }
 
+RobotShapes::RobotShapes(const RobotBody& robot, double lookahead)
+    : now(robot.footprint), later(now) {
+  later.center = later.center + robot.velocity * lookahead;
+}
+
 std::vector<BoxShape> boxShapes(const std::vector<BoxSpec>& boxes) {
   std::vector<BoxShape> out;
   out.reserve(boxes.size());
@@ -88,7 +93,7 @@ std::vector<BoxShape> boxShapes(const std::vector<BoxSpec>& boxes) {
 
 Vec2 socialAcceleration(size_t self, const std::vector<Walker>& walkers,
                         const Vec2& desired_velocity, const Vec2& heading, double attention,
-                        const std::vector<BoxShape>& boxes, const RobotBody* robot,
+                        const std::vector<BoxShape>& boxes, const RobotShapes* robot,
                         const SocialForceParams& p) {
   const Walker& me = walkers[self];
   Vec2 a = (desired_velocity - me.velocity) * (1.0 / p.relaxation);
@@ -118,17 +123,14 @@ Vec2 socialAcceleration(size_t self, const std::vector<Walker>& walkers,
     a = a + repulsion(n, mag, heading, way, d * -1.0, p);
   }
   if (robot && attention > 0.0) {
-    BoxShape now(robot->footprint);
-    Gap g = boxGap(me.position, me.radius, now);
-    BoxShape later = now;
-    later.center = later.center + robot->velocity * p.robot_lookahead;
-    const Gap g_later = boxGap(me.position, me.radius, later);
+    Gap g = boxGap(me.position, me.radius, robot->now);
+    const Gap g_later = boxGap(me.position, me.radius, robot->later);
     if (g_later.distance < g.distance) g = g_later;
     if (g.distance <= p.cutoff) {
       const double mag = attention * p.robot_strength / p.robot_range *
                          std::exp(-g.distance / p.robot_range) *
                          viewWeight(heading, g.normal * -1.0, cos_view, p);
-      a = a + repulsion(g.normal, mag, heading, way, robot->footprint.center - me.position, p);
+      a = a + repulsion(g.normal, mag, heading, way, robot->now.center - me.position, p);
     }
   }
   return a;
@@ -138,7 +140,9 @@ void moveOutsideBoxes(Walker& w, double dt, const std::vector<BoxShape>& boxes) 
   const Vec2 before = w.position;
   w.position = w.position + w.velocity * dt;
   // Twice: pushed out of one box, a person in a corner may stand in the next.
-  for (int pass = 0; pass < 2; ++pass) {
+  bool pushed = true;
+  for (int pass = 0; pass < 2 && pushed; ++pass) {
+    pushed = false;
     for (const auto& b : boxes) {
       if (farFrom(w.position, w.radius, b)) continue;
       const Gap g = boxGap(w.position, w.radius, b);
@@ -150,6 +154,7 @@ void moveOutsideBoxes(Walker& w, double dt, const std::vector<BoxShape>& boxes) 
         return;
       }
       w.position = g.surface + g.normal * (w.radius + 1e-6);
+      pushed = true;
       const double inward = dot(w.velocity, g.normal);
       if (inward < 0.0) w.velocity = w.velocity - g.normal * inward;
     }

@@ -1,10 +1,14 @@
 // Headless throughput of the core: N ticks of the scripted three-action policy
-// on a world file, with and without rendering the camera every tick.
+// on a world file, with and without rendering the camera every tick. Ticks per second of
+// wall time, and per second of this process's CPU time: the second is what the core costs
+// and barely moves when other processes share the cores (this thread's CPU time: library
+// thread pools that only wait are not the core's cost).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include "ekf_dqn_sim/geometry.h"
@@ -16,8 +20,15 @@ using namespace ekf_dqn_sim;
 namespace {
 struct Result {
   double ticks_per_s;
+  double ticks_per_cpu_s;
   int episodes;
 };
+
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 Result run(const WorldConfig& world, SimConfig cfg, long ticks, bool camera) {
   cfg.camera.enabled = camera;
@@ -26,6 +37,7 @@ Result run(const WorldConfig& world, SimConfig cfg, long ticks, bool camera) {
   int episodes = 1;
   uint64_t checksum = 0;
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpuSeconds();
   for (long i = 0; i < ticks; ++i) {
     const auto& out = sim.output();
     if (out.mission.done) {
@@ -38,8 +50,9 @@ Result run(const WorldConfig& world, SimConfig cfg, long ticks, bool camera) {
     if (camera && sim.renderCamera(frame)) checksum += frame.rgb[frame.rgb.size() / 2];
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = cpuSeconds() - cpu0;
   if (checksum == 1) std::printf(" ");  // keeps the render from being optimised away
-  return {ticks / s, episodes};
+  return {ticks / s, ticks / cpu, episodes};
 }
 // rgb | depth (grey, 0..5 m; NaN red) side by side, binary PPM, for eyeballing.
 void dumpFrame(const WorldConfig& world, const SimConfig& cfg, long tick, const char* path) {
@@ -99,14 +112,16 @@ WorldConfig withPeople(WorldConfig world, int n, bool social) {
 }
 
 int people(const WorldConfig& world, int n, long ticks) {
-  std::printf("| sim_bench %s + %d people, camera off | ticks | episodes | ticks/s |\n",
-              world.name.c_str(), n);
-  std::printf("|---|---:|---:|---:|\n");
+  std::printf(
+      "| sim_bench %s + %d people, camera off | ticks | episodes | ticks/s | ticks/CPU-s |\n",
+      world.name.c_str(), n);
+  std::printf("|---|---:|---:|---:|---:|\n");
   for (const bool social : {false, true}) {
     const WorldConfig w = withPeople(world, n, social);
     const Result r = run(w, SimConfig{}, ticks, false);
-    std::printf("| %zu %s people | %ld | %d | %.0f |\n", w.people.size(),
-                social ? "social" : "scripted", ticks, r.episodes, r.ticks_per_s);
+    std::printf("| %zu %s people | %ld | %d | %.0f | %.0f |\n", w.people.size(),
+                social ? "social" : "scripted", ticks, r.episodes, r.ticks_per_s,
+                r.ticks_per_cpu_s);
   }
   return 0;
 }
@@ -130,11 +145,11 @@ int main(int argc, char** argv) {
   if (argc > 4) dumpFrame(world, cfg, argc > 5 ? std::atol(argv[5]) : 0, argv[4]);
   const Result a = run(world, cfg, ticks, false);
   const Result b = run(world, cfg, cam_ticks, true);
-  std::printf("| sim_bench %s | ticks | episodes | ticks/s |\n", world.name.c_str());
-  std::printf("|---|---:|---:|---:|\n");
-  std::printf("| core, all sensors, no camera | %ld | %d | %.0f |\n", ticks, a.episodes,
-              a.ticks_per_s);
-  std::printf("| core + camera %dx%d every tick | %ld | %d | %.0f |\n", cfg.camera.width,
-              cfg.camera.height, cam_ticks, b.episodes, b.ticks_per_s);
+  std::printf("| sim_bench %s | ticks | episodes | ticks/s | ticks/CPU-s |\n", world.name.c_str());
+  std::printf("|---|---:|---:|---:|---:|\n");
+  std::printf("| core, all sensors, no camera | %ld | %d | %.0f | %.0f |\n", ticks, a.episodes,
+              a.ticks_per_s, a.ticks_per_cpu_s);
+  std::printf("| core + camera %dx%d every tick | %ld | %d | %.0f | %.0f |\n", cfg.camera.width,
+              cfg.camera.height, cam_ticks, b.episodes, b.ticks_per_s, b.ticks_per_cpu_s);
   return 0;
 }
