@@ -26,6 +26,7 @@ add_library(safety_core
   src/core/braking_policy.cpp
   src/core/classifier.cpp
   src/core/model_info.cpp
+  src/core/person_locator.cpp
   src/core/preprocess.cpp
 )
 target_include_directories(safety_core PUBLIC include)
@@ -81,6 +82,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_frame_pairer.cpp
     test/test_preprocess.cpp
     test/test_classifier.cpp
+    test/test_person_locator.cpp
   )
   target_link_libraries(test_safety_core safety_core GTest::gtest_main)
   target_compile_definitions(test_safety_core PRIVATE MODEL_DIR="${_pkg_real}/models"
