@@ -28,6 +28,7 @@ add_library(safety_core
   src/core/braking_policy.cpp
   src/core/classifier.cpp
   src/core/model_info.cpp
+  src/core/near_locator.cpp
   src/core/person_locator.cpp
   src/core/person_tracker.cpp
   src/core/preprocess.cpp

@@ -4,10 +4,13 @@
 Plays the learner: for every tick k it waits for mission/status (the manifest) and sends
 nav/cmd_vel stamped t_k, driving forward; the safety node answers on cmd_vel with the same
 stamp. ~expect says what the world holds:
-  brake        a person 0.8 m ahead: cmd_vel is zero from the first frame (tick 0) on;
-  pass         a person 4 m ahead: every command goes through unchanged;
-  camera_stop  as `pass`, but the frames reach the safety node through this client, which
-               stops relaying them after ~relay_ticks ticks: the next commands are zero.
+  brake        a person 0.8 m ahead: stopped within one tick (a person that near may step
+               into the robot's path faster than it can brake), never touching them;
+  pass         a person 4 m ahead walking away: every command goes through unchanged;
+  camera_stop  a person 4 m ahead, but the frames reach the safety node through this client,
+               which stops relaying them after ~relay_ticks ticks: the next commands are zero;
+  side         a walker coming from the left outside the camera's view: the sonar's track of
+               them slows the robot before the camera sees anyone.
 """
 import threading
 import time
@@ -22,7 +25,7 @@ from ekf_dqn_msgs.msg import MissionStatus, SafetyStatus
 from ekf_dqn_msgs.srv import ResetEpisode
 
 PKG = 'ekf_dqn_system_tests'
-TICKS = 6
+TICKS = 10
 SPEED = 0.3
 
 
@@ -111,8 +114,9 @@ class SafetyGate(unittest.TestCase):
         return [self.cmd.by_stamp[s].twist.linear.x for s in self.stamps]
 
     def test_every_command_is_answered_with_its_stamp(self):
-        self.assertEqual(len(self.stamps), TICKS, 'the stack stalled after %d ticks'
-                         % len(self.stamps))
+        last = self.status.by_stamp[self.stamps[-1]] if self.stamps else None
+        self.assertEqual(len(self.stamps), TICKS, 'the stack stalled after %d ticks (%s)'
+                         % (len(self.stamps), last and last.termination_reason))
         for s in self.stamps:
             self.assertIn(s, self.safety.by_stamp)
 
@@ -120,9 +124,18 @@ class SafetyGate(unittest.TestCase):
         speeds = self.gated()
         reasons = [self.safety.by_stamp[s].reason for s in self.stamps]
         if self.expect == 'brake':
-            self.assertEqual(speeds, [0.0] * TICKS, reasons)
-            self.assertEqual(reasons[0], 'person near')
+            self.assertEqual(speeds[1:], [0.0] * (TICKS - 1), reasons)
+            self.assertIn('person', reasons[1])
             self.assertGreater(self.safety.by_stamp[self.stamps[0]].p_person_near, 0.5)
+            self.assertFalse(any(self.status.by_stamp[s].hit_person for s in self.stamps))
+        elif self.expect == 'side':
+            slowed = [i for i, v in enumerate(speeds) if v < SPEED]
+            self.assertTrue(slowed, reasons)
+            first = self.safety.by_stamp[self.stamps[slowed[0]]]
+            self.assertIn('sonar return', first.limiting, reasons)
+            self.assertLess(first.p_person_near, 0.5)
+            self.assertEqual(first.nearest_kind, 'unknown')
+            self.assertGreater(first.nearest_bearing, 0.5)  # on the left, outside the view
         elif self.expect == 'pass':
             self.assertEqual(speeds, [SPEED] * TICKS, reasons)
             self.assertLess(self.safety.by_stamp[self.stamps[0]].p_person_near, 0.5)

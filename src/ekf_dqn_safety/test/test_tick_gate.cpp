@@ -77,3 +77,23 @@ TEST(TickGate, FirstCommandOfAStampIsKept) {
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].command, 1);
 }
+
+TEST(TickGate, WaitsForTheSonarScanWhenItIsDue) {
+  Gate g(1.0);
+  g.onManifest(100, true, true);
+  g.onFrameDone(100);
+  g.addCommand(100, 7, 0.0);
+  EXPECT_TRUE(g.release(0.1).empty());
+  g.onSonarDone(100);
+  const auto r = g.release(0.2);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FALSE(r[0].sonar_missing);
+  // A scan that never comes: released after the wait, saying so.
+  g.onManifest(200, true, true);
+  g.onFrameDone(200);
+  g.addCommand(200, 8, 0.0);
+  const auto late = g.release(1.5);
+  ASSERT_EQ(late.size(), 1u);
+  EXPECT_TRUE(late[0].sonar_missing);
+  EXPECT_FALSE(late[0].frame_missing);
+}

@@ -37,6 +37,10 @@ struct SsmConfig {
   double decel = 0.5;  // m/s^2, braking the robot can count on (slower than it can brake)
   double person_separation = 0.25;   // m, C + Z_d + Z_r for camera-labelled people
   double unknown_separation = 0.15;  // m, the same for sonar returns no camera person explains
+  // m/s: a camera-labelled person, standing or walking past, may turn toward the robot at
+  // any moment; at least this closing speed is assumed (ISO/TS 15066 takes 1.6 m/s when
+  // nothing is known of the person's motion; a track knows more).
+  double person_approach_speed = 0.5;
   double slack = 0.02;           // m a motion may come closer than standing still (corner sweep)
   double time_step = 0.05;       // s between predicted poses
   int speed_steps = 20;          // the command is scaled by k / speed_steps, k = speed_steps..0
@@ -61,5 +65,11 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, c
 // follows `command` for the reaction time and then brakes, and the obstacle walks on at its
 // velocity (exposed for tests and the status message).
 double predictedSeparation(const Twist2D& command, const Obstacle& o, const SsmConfig& c);
+
+// Surface distance between the robot's body now and the obstacle.
+double separationNow(const Obstacle& o, const SsmConfig& c);
+
+// "person 3" or "sonar return 7": how reasons and the status message name an obstacle.
+std::string obstacleLabel(const Obstacle& o);
 
 }  // namespace ekf_dqn_safety

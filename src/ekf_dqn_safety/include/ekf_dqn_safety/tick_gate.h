@@ -20,14 +20,20 @@ class TickGate {
     Command command;
     bool frame_missing;     // the manifest listed the camera, its frame never came
     bool manifest_missing;  // no manifest for this stamp within the wait
+    bool sonar_missing;     // the manifest listed the sonar, its scan never came
   };
 
   explicit TickGate(double frame_wait) : frame_wait_(frame_wait) {}
 
-  void onManifest(StampNs stamp, bool lists_camera) {
+  // `lists_sonar`: the node waits for the tick's sonar scan too (when it uses the sonar).
+  void onManifest(StampNs stamp, bool lists_camera, bool lists_sonar = false) {
     if (stamp <= last_released_) return;
     ticks_[stamp].manifest = true;
     ticks_[stamp].camera_due = lists_camera;
+    ticks_[stamp].sonar_due = lists_sonar;
+  }
+  void onSonarDone(StampNs stamp) {
+    if (stamp > last_released_) ticks_[stamp].sonar_done = true;
   }
   void onFrameDone(StampNs stamp) {
     if (stamp > last_released_) ticks_[stamp].frame_done = true;
@@ -52,10 +58,13 @@ class TickGate {
         ++it;
         continue;
       }
-      const bool ready = t.manifest && (!t.camera_due || t.frame_done);
+      const bool frame_ok = !t.camera_due || t.frame_done;
+      const bool sonar_ok = !t.sonar_due || t.sonar_done;
+      const bool ready = t.manifest && frame_ok && sonar_ok;
       const bool expired = wall_now - t.since > frame_wait_;
       if (!ready && !expired) break;  // later commands wait behind it, in order
-      out.push_back({it->first, t.command, !ready && t.manifest && t.camera_due, !t.manifest});
+      out.push_back(
+          {it->first, t.command, t.manifest && !frame_ok, !t.manifest, t.manifest && !sonar_ok});
       last_released_ = it->first;
       it = ticks_.erase(ticks_.begin(), std::next(it));
     }
@@ -67,6 +76,7 @@ class TickGate {
  private:
   struct Tick {
     bool manifest = false, camera_due = false, frame_done = false, has_command = false;
+    bool sonar_due = false, sonar_done = false;
     Command command{};
     double since = 0;
   };

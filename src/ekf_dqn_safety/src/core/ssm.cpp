@@ -59,11 +59,15 @@ double required(const Obstacle& o, const SsmConfig& c) {
   return o.kind == ObstacleKind::kPerson ? c.person_separation : c.unknown_separation;
 }
 
-std::string label(const Obstacle& o) {
+}  // namespace
+
+std::string obstacleLabel(const Obstacle& o) {
   return (o.kind == ObstacleKind::kPerson ? "person " : "sonar return ") + std::to_string(o.id);
 }
 
-}  // namespace
+double separationNow(const Obstacle& o, const SsmConfig& c) {
+  return bodyDistance(o.x, o.y, 0.0, 0.0, 0.0, c);
+}
 
 void checkSsmConfig(const SsmConfig& c) {
   auto need = [](bool ok, const char* field, const char* range) {
@@ -75,6 +79,8 @@ void checkSsmConfig(const SsmConfig& c) {
        ">= 0 m");
   need(c.unknown_separation >= 0.0 && std::isfinite(c.unknown_separation), "unknown_separation",
        ">= 0 m");
+  need(c.person_approach_speed >= 0.0 && c.person_approach_speed <= 3.0, "person_approach_speed",
+       "in [0, 3] m/s");
   need(c.slack >= 0.0 && c.slack < 0.2, "slack", "in [0, 0.2) m");
   need(c.time_step > 0.0 && c.time_step <= 0.5, "time_step", "in (0, 0.5] s");
   need(c.speed_steps >= 1 && c.speed_steps <= 1000, "speed_steps", "in [1, 1000]");
@@ -87,11 +93,29 @@ double predictedSeparation(const Twist2D& command, const Obstacle& o, const SsmC
   return *std::min_element(s.begin(), s.end());
 }
 
-SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, const SsmConfig& c) {
+// The obstacle as the decision predicts it: a person closes in at least at
+// person_approach_speed, toward the robot's centre.
+static Obstacle assumed(const Obstacle& o, const SsmConfig& c) {
+  if (o.kind != ObstacleKind::kPerson || c.person_approach_speed <= 0.0) return o;
+  const double dist = std::hypot(o.x, o.y);
+  if (dist < 1e-9) return o;
+  const double ux = -o.x / dist, uy = -o.y / dist;  // toward the robot
+  const double closing = o.vx * ux + o.vy * uy;
+  Obstacle a = o;
+  const double extra = std::max(0.0, c.person_approach_speed - closing);
+  a.vx += extra * ux;
+  a.vy += extra * uy;
+  return a;
+}
+
+SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, const SsmConfig& c) {
   SsmDecision d;
   d.command = wanted;
   d.reason = "clear";
-  if (around.empty()) return d;
+  if (seen.empty()) return d;
+  std::vector<Obstacle> around;
+  around.reserve(seen.size());
+  for (const auto& o : seen) around.push_back(assumed(o, c));
   // Every candidate is judged over the same window, the learner's command's protective
   // time, against standing still at the same instants: wherever a person would come closer
   // than the protective distance, the robot must not be nearer to them than if it stood.
@@ -124,7 +148,7 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, c
       d.command = cmd;
       d.scale = scale;
       if (limiting >= 0) {
-        d.reason = "slowed for " + label(around[limiting]);
+        d.reason = "slowed for " + obstacleLabel(around[limiting]);
         d.limiting = around[limiting].id;
       }
       return d;
@@ -136,7 +160,7 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, c
   const Obstacle& o = around[limiting];
   if (wanted.omega != 0.0 && blocker({0.0, wanted.omega}) < 0) {
     d.command = {0.0, wanted.omega};
-    d.reason = "turning in place, away from " + label(o);
+    d.reason = "turning in place, away from " + obstacleLabel(o);
     return d;
   }
   if (c.back_away_speed > 0.0) {
@@ -148,12 +172,12 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, c
         static_cast<size_t>(std::min_element(still.begin(), still.end()) - still.begin());
     if (blocker(back) < 0 && away[k] > still[k] + c.slack) {
       d.command = back;
-      d.reason = "backing away from " + label(o);
+      d.reason = "backing away from " + obstacleLabel(o);
       return d;
     }
   }
   d.command = {};
-  d.reason = "stopped for " + label(o);
+  d.reason = "stopped for " + obstacleLabel(o);
   return d;
 }
 

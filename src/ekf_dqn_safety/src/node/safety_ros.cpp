@@ -6,28 +6,71 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "ekf_dqn_safety/near_locator.h"
 
 namespace ekf_dqn_safety {
 namespace {
 
 constexpr char kRgbTopic[] = "camera/rgb/image_raw";
 constexpr char kDepthTopic[] = "camera/depth/image_raw";
+constexpr char kSonarTopic[] = "sonar";
 
 NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   NodeOptions o;
   ekf_dqn_common::StrictParams p(pnh, "the ekf_dqn_safety README");
   p.get("enabled", o.enabled);
   p.get("lockstep", o.lockstep);
+  p.get("locator", o.locator);
   p.get("model", o.model);
   p.get("frame_wait", o.frame_wait);
   p.get("threads", o.threads);
   p.get("threshold", o.braking.threshold);
   p.get("clear_frames", o.braking.clear_frames);
   p.get("camera_timeout", o.braking.camera_timeout);
+  p.get("use_sonar", o.use_sonar);
+  p.get("sonar_range", o.sonar_range);
+  p.get("camera/hfov_deg", o.hfov_deg);
+  p.get("camera/mount_x", o.mount_x);
+  p.get("camera/mount_y", o.mount_y);
+  p.get("camera/min_depth", o.min_depth);
+  p.get("camera/max_depth", o.max_depth);
+  p.get("ssm/reaction_time", o.ssm.reaction_time);
+  p.get("ssm/decel", o.ssm.decel);
+  p.get("ssm/person_separation", o.ssm.person_separation);
+  p.get("ssm/unknown_separation", o.ssm.unknown_separation);
+  p.get("ssm/person_approach_speed", o.ssm.person_approach_speed);
+  p.get("ssm/slack", o.ssm.slack);
+  p.get("ssm/time_step", o.ssm.time_step);
+  p.get("ssm/speed_steps", o.ssm.speed_steps);
+  p.get("ssm/back_away_speed", o.ssm.back_away_speed);
+  p.get("ssm/robot_length", o.ssm.robot_length);
+  p.get("ssm/robot_width", o.ssm.robot_width);
+  p.get("tracks/gate", o.tracker.gate);
+  p.get("tracks/timeout", o.tracker.timeout);
+  p.get("tracks/accel_sigma", o.tracker.accel_sigma);
+  p.get("tracks/camera_sigma", o.tracker.camera_sigma);
+  p.get("tracks/sonar_sigma", o.tracker.sonar_sigma);
   p.rejectUnknown();
   if (!(o.frame_wait > 0)) p.fail("frame_wait", "> 0");
   if (o.threads < 1) p.fail("threads", ">= 1");
+  if (o.locator != "near") p.fail("locator", "near");
   if (o.enabled && o.model.empty()) p.fail("model", "set (the model's .yaml)");
+  if (!(o.sonar_range > 0 && o.sonar_range <= 10)) p.fail("sonar_range", "in (0, 10] m");
+  if (!(o.hfov_deg > 0 && o.hfov_deg < 180)) p.fail("camera/hfov_deg", "in (0, 180)");
+  if (!(o.min_depth >= 0 && o.max_depth > o.min_depth)) p.fail("camera/max_depth", "> min_depth");
+  try {
+    checkSsmConfig(o.ssm);
+  } catch (const std::invalid_argument& e) {
+    p.fail(std::string("ssm/") + e.what(), "in range");
+  }
+  try {
+    checkTrackerConfig(o.tracker);
+  } catch (const std::invalid_argument& e) {
+    p.fail(std::string("tracks/") + e.what(), "in range");
+  }
   return o;
 }
 
@@ -65,10 +108,53 @@ FrameView view(const sensor_msgs::Image& rgb, const sensor_msgs::Image& depth) {
   return f;
 }
 
+// Sonar returns (x, y in base_link) nearer than `range`: the simulator's cloud is x, y, z,
+// range float32 per sonar; a reading at its max range is no echo.
+std::vector<PersonPoint> sonarPoints(const sensor_msgs::PointCloud2& m, double range,
+                                     std::string* problem) {
+  std::vector<PersonPoint> out;
+  int ox = -1, oy = -1, orange = -1;
+  for (const auto& f : m.fields) {
+    if (f.datatype != sensor_msgs::PointField::FLOAT32) continue;
+    if (f.name == "x") ox = static_cast<int>(f.offset);
+    if (f.name == "y") oy = static_cast<int>(f.offset);
+    if (f.name == "range") orange = static_cast<int>(f.offset);
+  }
+  const size_t n = static_cast<size_t>(m.width) * m.height;
+  if (ox < 0 || oy < 0 || m.is_bigendian || m.data.size() < n * m.point_step || m.point_step < 12) {
+    *problem = "sonar cloud without float32 x, y or shorter than its size says";
+    return out;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t* p = m.data.data() + i * m.point_step;
+    float x, y, r = 0.0f;
+    std::memcpy(&x, p + ox, 4);
+    std::memcpy(&y, p + oy, 4);
+    if (orange >= 0) std::memcpy(&r, p + orange, 4);
+    if (!std::isfinite(x) || !std::isfinite(y)) continue;
+    if (orange < 0) r = std::hypot(x, y);
+    if (!(r < range)) continue;
+    PersonPoint q;
+    q.x = x;
+    q.y = y;
+    out.push_back(q);
+  }
+  return out;
+}
+
+std::unique_ptr<PersonLocator> makeLocator(const NodeOptions& o, const CameraGeometry& g) {
+  ModelInfo info = loadModelInfo(o.model);
+  const double horizon = (info.height - 1) / 2.0;
+  return std::make_unique<NearLocator>(info, g, o.braking.threshold, horizon);
+}
+
 }  // namespace
 
 SafetyRos::SafetyRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-    : opt_(loadOptions(pnh)), policy_(checked(opt_.braking)), gate_(opt_.frame_wait) {
+    : opt_(loadOptions(pnh)),
+      health_(checked(opt_.braking)),
+      tracker_(opt_.tracker),
+      gate_(opt_.frame_wait) {
   cmd_pub_ = nh.advertise<geometry_msgs::TwistStamped>("cmd_vel", 10);
   status_pub_ = nh.advertise<ekf_dqn_msgs::SafetyStatus>("safety/status", 10);
   const auto hints = ros::TransportHints().tcpNoDelay();
@@ -78,74 +164,103 @@ SafetyRos::SafetyRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     return;
   }
   cv::setNumThreads(opt_.threads);
-  classifier_ = std::make_unique<PersonClassifier>(loadModelInfo(opt_.model));
+  info_ = loadModelInfo(opt_.model);
+  const ModelInfo& info = info_;
+  camera_ = CameraGeometry::fromFov(opt_.hfov_deg, info.width, opt_.mount_x, opt_.mount_y);
+  locator_ = makeLocator(opt_, camera_);
   rgb_sub_ = nh.subscribe(kRgbTopic, 4, &SafetyRos::onRgb, this, hints);
   depth_sub_ = nh.subscribe(kDepthTopic, 4, &SafetyRos::onDepth, this, hints);
+  if (opt_.use_sonar) sonar_sub_ = nh.subscribe(kSonarTopic, 4, &SafetyRos::onSonar, this, hints);
   if (opt_.lockstep) {
     manifest_sub_ = nh.subscribe("mission/status", 10, &SafetyRos::onManifest, this, hints);
     timer_ = nh.createWallTimer(ros::WallDuration(0.02), &SafetyRos::onTimer, this);
   }
-  const ModelInfo& m = classifier_->info();
-  ROS_INFO(
-      "%s: %s (%s), %dx%d, threshold %.2f, release after %d clear frames, camera "
-      "timeout %.2f s%s",
-      name(), m.onnx_path.c_str(), m.arch.c_str(), m.width, m.height, opt_.braking.threshold,
-      opt_.braking.clear_frames, opt_.braking.camera_timeout, opt_.lockstep ? ", lockstep" : "");
+  ROS_INFO("%s: %s, %dx%d, sonar %s, protective distance %.2f m (people) / %.2f m (unknown)%s",
+           name(), locator_->name().c_str(), info.width, info.height, opt_.use_sonar ? "on" : "off",
+           opt_.ssm.person_separation, opt_.ssm.unknown_separation,
+           opt_.lockstep ? ", lockstep" : "");
 }
 
 void SafetyRos::onRgb(const ImagePtr& m) {
-  if (auto pair = pairer_.addRgb(m->header.stamp.toNSec(), m)) classify(pair->first, pair->second);
+  if (auto pair = pairer_.addRgb(m->header.stamp.toNSec(), m)) locate(pair->first, pair->second);
 }
 
 void SafetyRos::onDepth(const ImagePtr& m) {
-  if (auto pair = pairer_.addDepth(m->header.stamp.toNSec(), m))
-    classify(pair->first, pair->second);
+  if (auto pair = pairer_.addDepth(m->header.stamp.toNSec(), m)) locate(pair->first, pair->second);
 }
 
-void SafetyRos::classify(const ImagePtr& rgb, const ImagePtr& depth) {
+void SafetyRos::locate(const ImagePtr& rgb, const ImagePtr& depth) {
   const double stamp = rgb->header.stamp.toSec();
   const FrameView f = view(*rgb, *depth);
   Decision d;
-  if (const auto problem = frameProblem(f, classifier_->info())) {
+  const auto problem = frameProblem(f, info_);
+  people_.clear();
+  if (problem) {
     ++bad_frames_;
-    ROS_WARN_THROTTLE(5.0, "%s: braking on a frame it cannot classify: %s (%u so far)", name(),
+    ROS_WARN_THROTTLE(5.0, "%s: braking on a frame it cannot read: %s (%u so far)", name(),
                       problem->c_str(), bad_frames_);
-    d = policy_.onBadFrame(stamp, *problem);
+    d = health_.onBadFrame(stamp, *problem);
   } else {
-    const auto t0 = std::chrono::steady_clock::now();
-    last_p_ = classifier_->pNear(makeBlob(f, classifier_->info()));
-    last_ms_ =
-        std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    ++frames_;
-    d = policy_.onFrame(stamp, last_p_);
+    try {
+      const auto t0 = std::chrono::steady_clock::now();
+      people_ = locator_->locate(f);
+      last_ms_ =
+          std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (auto* near = dynamic_cast<NearLocator*>(locator_.get()))
+        last_p_ = near->lastProbability();
+      ++frames_;
+      d = health_.onFrame(stamp, 0.0);
+    } catch (const std::exception& e) {
+      ++bad_frames_;
+      ROS_WARN_THROTTLE(5.0, "%s: braking: the locator failed: %s", name(), e.what());
+      d = health_.onBadFrame(stamp, std::string("locator failed: ") + e.what());
+    }
   }
+  people_stamp_ = stamp;
   if (opt_.lockstep) {
-    // One status per tick, the command's: the learner reads it as "my command was gated".
     gate_.onFrameDone(rgb->header.stamp.toNSec());
     releaseReady();
   } else {
-    publishStatus(rgb->header.stamp, d);
+    publishStatus(rgb->header.stamp, d, nullptr, {});
+  }
+}
+
+void SafetyRos::onSonar(const sensor_msgs::PointCloud2ConstPtr& m) {
+  std::string problem;
+  sonar_ = sonarPoints(*m, opt_.sonar_range, &problem);
+  if (!problem.empty()) ROS_WARN_THROTTLE(5.0, "%s: sonar ignored: %s", name(), problem.c_str());
+  sonar_stamp_ = m->header.stamp.toSec();
+  if (opt_.lockstep) {
+    gate_.onSonarDone(m->header.stamp.toNSec());
+    releaseReady();
   }
 }
 
 void SafetyRos::onManifest(const ekf_dqn_msgs::MissionStatusConstPtr& m) {
   const auto& s = m->sensors;
-  const bool camera = std::find(s.begin(), s.end(), kRgbTopic) != s.end() ||
-                      std::find(s.begin(), s.end(), kDepthTopic) != s.end();
-  gate_.onManifest(m->header.stamp.toNSec(), camera);
+  auto lists = [&](const char* t) { return std::find(s.begin(), s.end(), t) != s.end(); };
+  if (m->tick == 0) {
+    // A new episode: the robot was put somewhere else; nothing tracked still applies.
+    tracker_.reset();
+    pose_ = Pose2{};
+    last_out_ = Twist2D{};
+    last_decision_ = -1.0;
+  }
+  gate_.onManifest(m->header.stamp.toNSec(), lists(kRgbTopic) || lists(kDepthTopic),
+                   opt_.use_sonar && lists(kSonarTopic));
   releaseReady();
 }
 
 void SafetyRos::onCommand(const geometry_msgs::TwistStampedConstPtr& m) {
   if (!opt_.enabled) {
-    publishStatus(m->header.stamp, {false, "disabled"});
+    publishStatus(m->header.stamp, {false, "disabled"}, nullptr, {});
     cmd_pub_.publish(*m);
     return;
   }
   if (!opt_.lockstep) {
     geometry_msgs::TwistStamped cmd = *m;
     if (cmd.header.stamp.isZero()) cmd.header.stamp = ros::Time::now();
-    publish(cmd, policy_.forCommand(cmd.header.stamp.toSec()));
+    decide(cmd, health_.forCommand(cmd.header.stamp.toSec()));
     return;
   }
   if (!gate_.addCommand(m->header.stamp.toNSec(), *m, wallNow()))
@@ -158,45 +273,100 @@ void SafetyRos::onTimer(const ros::WallTimerEvent&) { releaseReady(); }
 
 void SafetyRos::releaseReady() {
   for (const auto& r : gate_.release(wallNow())) {
-    Decision d;
+    const double stamp = r.command.header.stamp.toSec();
+    Decision health;
     if (r.frame_missing) {
       ROS_WARN_THROTTLE(5.0, "%s: the frame of tick %.3f did not come within %.1f s: braking",
-                        name(), r.command.header.stamp.toSec(), opt_.frame_wait);
-      d = policy_.onMissingFrame(r.command.header.stamp.toSec());
+                        name(), stamp, opt_.frame_wait);
+      health = health_.onMissingFrame(stamp);
     } else {
       if (r.manifest_missing)
-        ROS_WARN_THROTTLE(5.0, "%s: no mission/status for tick %.3f within %.1f s", name(),
-                          r.command.header.stamp.toSec(), opt_.frame_wait);
-      d = policy_.forCommand(r.command.header.stamp.toSec());
+        ROS_WARN_THROTTLE(5.0, "%s: no mission/status for tick %.3f within %.1f s", name(), stamp,
+                          opt_.frame_wait);
+      if (r.sonar_missing)
+        ROS_WARN_THROTTLE(5.0, "%s: the sonar scan of tick %.3f did not come within %.1f s", name(),
+                          stamp, opt_.frame_wait);
+      health = health_.forCommand(stamp);
     }
-    publish(r.command, d);
+    decide(r.command, health);
   }
 }
 
-void SafetyRos::publish(const geometry_msgs::TwistStamped& cmd, const Decision& d) {
-  // Status first: whoever waits on the next tick has this tick's status by then.
-  if (d.braking) ++gated_;
-  publishStatus(cmd.header.stamp, d);
-  if (d.braking) {
-    geometry_msgs::TwistStamped zero;
-    zero.header = cmd.header;
-    cmd_pub_.publish(zero);
+void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& health) {
+  const double stamp = cmd.header.stamp.toSec();
+  if (last_decision_ >= 0.0 && stamp > last_decision_)
+    pose_ = integrate(pose_, last_out_, std::min(stamp - last_decision_, 1.0));
+  last_decision_ = stamp;
+  // Only this instant's detections: older frames and scans are in the tracks already.
+  static const std::vector<PersonPoint> none;
+  const auto& people = std::abs(people_stamp_ - stamp) < 1e-6 ? people_ : none;
+  std::vector<PersonPoint> unlabelled, in_view;
+  if (std::abs(sonar_stamp_ - stamp) < 1e-6) {
+    const double half = opt_.hfov_deg * M_PI / 360.0;
+    for (const auto& p : sonar_) {
+      const double depth = p.x - camera_.mount_x;
+      const bool seen = depth >= opt_.min_depth && depth <= opt_.max_depth &&
+                        std::abs(std::atan2(p.y - camera_.mount_y, depth)) < half;
+      (seen ? in_view : unlabelled).push_back(p);
+    }
+  }
+  tracker_.update(stamp, pose_, people, unlabelled, in_view);
+  const auto around = tracker_.around(pose_);
+  geometry_msgs::TwistStamped out = cmd;
+  SsmDecision d;
+  if (health.braking) {
+    out.twist = geometry_msgs::Twist();
+    d.scale = 0.0;
+    d.command = {};
+    d.reason = health.reason;
   } else {
-    cmd_pub_.publish(cmd);
+    d = ekf_dqn_safety::decide({cmd.twist.linear.x, cmd.twist.angular.z}, around, opt_.ssm);
+    out.twist = geometry_msgs::Twist();
+    out.twist.linear.x = d.command.v;
+    out.twist.angular.z = d.command.omega;
+    if (d.scale == 1.0) out.twist = cmd.twist;  // untouched, bit for bit
   }
+  last_out_ = {out.twist.linear.x, out.twist.angular.z};
+  const bool changed = health.braking || d.scale < 1.0;
+  if (changed) ++gated_;
+  // Status first: whoever waits on the next tick has this tick's status by then.
+  publishStatus(cmd.header.stamp, {changed, d.reason}, &d, around);
+  cmd_pub_.publish(out);
 }
 
-void SafetyRos::publishStatus(const ros::Time& stamp, const Decision& d) {
+void SafetyRos::publishStatus(const ros::Time& stamp, const Decision& health, const SsmDecision* d,
+                              const std::vector<Obstacle>& around) {
   ekf_dqn_msgs::SafetyStatus s;
   s.header.stamp = stamp;
-  s.header.frame_id = "camera_optical_frame";
-  s.braking = d.braking;
+  s.header.frame_id = "base_link";
+  s.braking = health.braking;
   s.p_person_near = last_p_;
   s.threshold = static_cast<float>(opt_.braking.threshold);
-  s.reason = d.reason;
+  s.reason = health.reason;
   s.inference_ms = last_ms_;
   s.frames_classified = frames_;
   s.commands_gated = gated_;
+  s.speed_scale = d ? static_cast<float>(d->scale) : 1.0f;
+  s.linear_out = d ? static_cast<float>(d->command.v) : 0.0f;
+  s.angular_out = d ? static_cast<float>(d->command.omega) : 0.0f;
+  s.tracks = static_cast<uint32_t>(around.size());
+  s.nearest_range = -1.0f;
+  s.locator = locator_ ? locator_->name() : "";
+  if (d && d->limiting >= 0)
+    for (const auto& o : around)
+      if (o.id == d->limiting) s.limiting = obstacleLabel(o);
+  double best = 1e9;
+  for (const auto& o : around) {
+    const double r = separationNow(o, opt_.ssm);
+    if (r >= best) continue;
+    best = r;
+    const double dist = std::hypot(o.x, o.y);
+    s.nearest_range = static_cast<float>(r);
+    s.nearest_bearing = static_cast<float>(std::atan2(o.y, o.x));
+    s.nearest_closing_speed =
+        dist > 1e-9 ? static_cast<float>(-(o.x * o.vx + o.y * o.vy) / dist) : 0.0f;
+    s.nearest_kind = o.kind == ObstacleKind::kPerson ? "person" : "unknown";
+  }
   status_pub_.publish(s);
 }
 

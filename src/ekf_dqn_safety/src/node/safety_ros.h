@@ -1,19 +1,26 @@
-// ROS wrapper of the safety module: pairs RGB and depth by stamp, classifies each frame,
-// and gates nav/cmd_vel onto cmd_vel (same stamp; zero while braking). In lockstep the
-// command of tick k waits for that tick's manifest and frame (TickGate).
+// ROS wrapper of the safety module: pairs RGB and depth by stamp, finds people in each
+// frame (a PersonLocator backend), reads the sonar ring, tracks both, and gates
+// nav/cmd_vel onto cmd_vel with speed and separation monitoring (same stamp; the largest
+// safe share of the learner's command). In lockstep the command of tick k waits for that
+// tick's manifest, frame and sonar scan (TickGate).
 #pragma once
 
 #include <ekf_dqn_msgs/MissionStatus.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ekf_dqn_safety/braking_policy.h"
-#include "ekf_dqn_safety/classifier.h"
 #include "ekf_dqn_safety/frame_pairer.h"
+#include "ekf_dqn_safety/model_info.h"
+#include "ekf_dqn_safety/person_locator.h"
+#include "ekf_dqn_safety/person_tracker.h"
+#include "ekf_dqn_safety/ssm.h"
 #include "ekf_dqn_safety/tick_gate.h"
 
 namespace ekf_dqn_safety {
@@ -21,10 +28,18 @@ namespace ekf_dqn_safety {
 struct NodeOptions {
   bool enabled = true;
   bool lockstep = false;
-  std::string model;        // person_near.yaml
-  double frame_wait = 2.0;  // wall s a lockstep command waits for its frame
-  int threads = 2;          // OpenCV's threads for inference
-  BrakingConfig braking;
+  std::string locator = "near";  // perception backend
+  std::string model;             // the backend's model .yaml
+  double frame_wait = 2.0;       // wall s a lockstep command waits for its frame
+  int threads = 2;               // OpenCV's threads for inference
+  bool use_sonar = true;
+  double sonar_range = 2.5;  // m: returns farther away are not tracked
+  double hfov_deg = 57.0;    // the camera, as mounted
+  double mount_x = 0.10, mount_y = 0.0;
+  double min_depth = 0.5, max_depth = 4.5;  // what the depth camera can measure
+  BrakingConfig braking;                    // fail-safe: frames that stop coming or cannot be read
+  SsmConfig ssm;
+  TrackerConfig tracker;
 };
 
 class SafetyRos {
@@ -36,23 +51,34 @@ class SafetyRos {
   using ImagePtr = sensor_msgs::ImageConstPtr;
   void onRgb(const ImagePtr& m);
   void onDepth(const ImagePtr& m);
+  void onSonar(const sensor_msgs::PointCloud2ConstPtr& m);
   void onManifest(const ekf_dqn_msgs::MissionStatusConstPtr& m);
   void onCommand(const geometry_msgs::TwistStampedConstPtr& m);
   void onTimer(const ros::WallTimerEvent&);
-  void classify(const ImagePtr& rgb, const ImagePtr& depth);
+  void locate(const ImagePtr& rgb, const ImagePtr& depth);
   void releaseReady();
-  void publish(const geometry_msgs::TwistStamped& cmd, const Decision& d);
-  void publishStatus(const ros::Time& stamp, const Decision& d);
+  // Tracks what is around at the command's stamp and publishes the gated command.
+  void decide(const geometry_msgs::TwistStamped& cmd, const Decision& health);
+  void publishStatus(const ros::Time& stamp, const Decision& health, const SsmDecision* d,
+                     const std::vector<Obstacle>& around);
 
   NodeOptions opt_;
-  std::unique_ptr<PersonClassifier> classifier_;
-  BrakingPolicy policy_;
+  ModelInfo info_;
+  std::unique_ptr<PersonLocator> locator_;
+  CameraGeometry camera_;
+  BrakingPolicy health_;
+  PersonTracker tracker_;
   FramePairer<ImagePtr, ImagePtr> pairer_;
   TickGate<geometry_msgs::TwistStamped> gate_;
+  std::vector<PersonPoint> people_, sonar_;  // of the newest frame / scan
+  double people_stamp_ = -1.0, sonar_stamp_ = -1.0;
+  Pose2 pose_;  // dead reckoning from the commands this node let through
+  double last_decision_ = -1.0;
+  Twist2D last_out_;
   float last_p_ = 0.0f, last_ms_ = 0.0f;
   unsigned frames_ = 0, gated_ = 0, bad_frames_ = 0;
   ros::Publisher cmd_pub_, status_pub_;
-  ros::Subscriber rgb_sub_, depth_sub_, manifest_sub_, cmd_sub_;
+  ros::Subscriber rgb_sub_, depth_sub_, sonar_sub_, manifest_sub_, cmd_sub_;
   ros::WallTimer timer_;
 };
 

@@ -1,0 +1,19 @@
+# Safety-node tests: the robot starts at the origin facing +x; a blind walker comes from its
+# left at 1.0 m/s across its path 0.45 m ahead of the front bumper, outside the camera's view
+# (and nearer than its 0.5 m minimum depth) until it is in front: only the sonar sees it come.
+name: person_from_side
+floor_color: [176, 170, 156]
+walls:
+  - {name: wall_south, center: [2.5, -3.05], size: [9.2, 0.1, 1.0]}
+  - {name: wall_north, center: [2.5, 3.05], size: [9.2, 0.1, 1.0]}
+  - {name: wall_west, center: [-2.05, 0.0], size: [0.1, 6.2, 1.0]}
+  - {name: wall_east, center: [7.05, 0.0], size: [0.1, 6.2, 1.0]}
+obstacles: []
+targets:
+  - {name: green, center: [5.5, 2.2], radius: 0.35, color: [0, 190, 0]}
+  - {name: white, center: [5.5, -2.2], radius: 0.35, color: [250, 250, 250]}
+  - {name: black, center: [-1.2, 2.2], radius: 0.35, color: [15, 15, 15]}
+people:
+  - {name: walker, radius: 0.2, height: 1.75, mode: reverse, speed: 1.0, phase: 0.0, path: [[0.65, 2.5], [0.65, -2.5]],
+     color: [60, 80, 160]}
+start: {x: 0.0, y: 0.0, theta: 0.0}
