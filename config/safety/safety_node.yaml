@@ -14,7 +14,7 @@ camera:               # the camera as mounted (config/sensors.yaml's camera)
   min_depth: 0.5      # m: nearer, the depth camera reads nothing (the sonar's job)
   max_depth: 4.5
 ssm:                  # speed and separation monitoring
-  reaction_time: 0.1  # s: one control tick passes before the next decision
+  reaction_time: 0.0  # s; 0: the period of the learner's commands (a command holds one tick)
   decel: 0.5          # m/s^2 of braking counted on (the P3-DX brakes harder)
   person_separation: 0.25   # m kept to a camera-labelled person: intrusion 0.1 + detection 0.13 + robot pose 0.02
   unknown_separation: 0.15  # m kept to an unlabelled sonar return: intrusion 0.1 + sonar 0.03 + pose 0.02

@@ -116,7 +116,8 @@ class SafetyGate(unittest.TestCase):
     def test_every_command_is_answered_with_its_stamp(self):
         last = self.status.by_stamp[self.stamps[-1]] if self.stamps else None
         self.assertEqual(len(self.stamps), TICKS, 'the stack stalled after %d ticks (%s)'
-                         % (len(self.stamps), last and last.termination_reason))
+                         % (len(self.stamps), last and last.termination_reason) + ' %s %s' % (
+                             self.gated(), [self.safety.by_stamp[s].reason for s in self.stamps]))
         for s in self.stamps:
             self.assertIn(s, self.safety.by_stamp)
 

@@ -1,6 +1,7 @@
-# Safety-node tests: the robot starts at the origin facing +x; a blind walker comes from its
-# left at 1.0 m/s across its path 0.45 m ahead of the front bumper, outside the camera's view
-# (and nearer than its 0.5 m minimum depth) until it is in front: only the sonar sees it come.
+# Safety-node tests: the robot starts at the origin facing +x; a blind walker comes at it from
+# the front left (50 degrees, outside the camera's 57 degree view) at 0.6 m/s along the beam of
+# the left sonar, turns 0.6 m short of it and walks back. Only the sonar sees them come; a robot
+# that drives on meets them, one that slows lets them turn.
 name: person_from_side
 floor_color: [176, 170, 156]
 walls:
@@ -14,6 +15,6 @@ targets:
   - {name: white, center: [5.5, -2.2], radius: 0.35, color: [250, 250, 250]}
   - {name: black, center: [-1.2, 2.2], radius: 0.35, color: [15, 15, 15]}
 people:
-  - {name: walker, radius: 0.2, height: 1.75, mode: reverse, speed: 1.0, phase: 0.0, path: [[0.65, 2.5], [0.65, -2.5]],
+  - {name: walker, radius: 0.2, height: 1.75, mode: reverse, speed: 0.6, path: [[1.44, 1.65], [0.54, 0.58]],
      color: [60, 80, 160]}
 start: {x: 0.0, y: 0.0, theta: 0.0}

@@ -38,6 +38,10 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.get("camera/min_depth", o.min_depth);
   p.get("camera/max_depth", o.max_depth);
   p.get("ssm/reaction_time", o.ssm.reaction_time);
+  // 0: the interval between the learner's commands (the control tick: a command holds
+  // that long before the next decision can change it).
+  o.reaction_from_commands = o.ssm.reaction_time == 0.0;
+  if (o.reaction_from_commands) o.ssm.reaction_time = 0.1;
   p.get("ssm/decel", o.ssm.decel);
   p.get("ssm/person_separation", o.ssm.person_separation);
   p.get("ssm/unknown_separation", o.ssm.unknown_separation);
@@ -294,8 +298,11 @@ void SafetyRos::releaseReady() {
 
 void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& health) {
   const double stamp = cmd.header.stamp.toSec();
-  if (last_decision_ >= 0.0 && stamp > last_decision_)
-    pose_ = integrate(pose_, last_out_, std::min(stamp - last_decision_, 1.0));
+  if (last_decision_ >= 0.0 && stamp > last_decision_) {
+    const double period = std::min(stamp - last_decision_, 1.0);
+    pose_ = integrate(pose_, last_out_, period);
+    if (opt_.reaction_from_commands) opt_.ssm.reaction_time = std::max(period, 0.02);
+  }
   last_decision_ = stamp;
   // Only this instant's detections: older frames and scans are in the tracks already.
   static const std::vector<PersonPoint> none;

@@ -39,6 +39,7 @@ struct NodeOptions {
   double min_depth = 0.5, max_depth = 4.5;  // what the depth camera can measure
   BrakingConfig braking;                    // fail-safe: frames that stop coming or cannot be read
   SsmConfig ssm;
+  bool reaction_from_commands = true;  // ssm/reaction_time 0: the command period
   TrackerConfig tracker;
 };
 
