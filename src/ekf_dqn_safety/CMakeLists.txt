@@ -13,12 +13,14 @@ find_package(catkin REQUIRED COMPONENTS
   sensor_msgs
 )
 find_package(OpenCV REQUIRED COMPONENTS core dnn)
+find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES safety_core safety_dataset
   CATKIN_DEPENDS ekf_dqn_msgs ekf_dqn_sim geometry_msgs roscpp sensor_msgs
+  DEPENDS EIGEN3
 )
 
 # ROS-free core: preprocessing, cv::dnn inference, braking policy, lockstep gate.
@@ -27,9 +29,12 @@ add_library(safety_core
   src/core/classifier.cpp
   src/core/model_info.cpp
   src/core/person_locator.cpp
+  src/core/person_tracker.cpp
   src/core/preprocess.cpp
+  src/core/ssm.cpp
 )
 target_include_directories(safety_core PUBLIC include)
+target_include_directories(safety_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
 # OpenCV's imported targets carry their include paths to whoever links safety_core.
 target_link_libraries(safety_core PUBLIC ${OpenCV_LIBS} yaml-cpp)
 
@@ -83,6 +88,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_preprocess.cpp
     test/test_classifier.cpp
     test/test_person_locator.cpp
+    test/test_person_tracker.cpp
+    test/test_ssm.cpp
   )
   target_link_libraries(test_safety_core safety_core GTest::gtest_main)
   target_compile_definitions(test_safety_core PRIVATE MODEL_DIR="${_pkg_real}/models"

@@ -16,6 +16,7 @@
   <depend>ekf_dqn_sim</depend>
   <depend>yaml-cpp</depend>
   <depend>libopencv-dev</depend>
+  <depend>eigen</depend>
 
   <exec_depend>python3-torch</exec_depend>
   <exec_depend>python3-torchvision</exec_depend>

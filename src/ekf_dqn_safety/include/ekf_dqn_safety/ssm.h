@@ -1,0 +1,65 @@
+// Speed and separation monitoring (ROS-free): the largest command, not above the learner's,
+// whose predicted motion keeps every tracked person and every unexplained sonar return
+// beyond a protective separation distance. The idea follows ISO/TS 15066's speed and
+// separation monitoring, S_p = v_h (T_r + T_s) + v_r T_r + S_s + C + Z_d + Z_r: instead of
+// adding worst-case terms, the robot's motion (the command for the reaction time T_r, then
+// braking at `decel` over T_s) and each person's motion (their tracked velocity) are
+// simulated over T_r + T_s, and what is left must stay above C + Z_d + Z_r. Motion that
+// keeps the robot no closer to someone than standing still would (turning away, driving
+// away from a person behind) is always allowed: a person walking into a standing robot is
+// not stopped by stopping it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ekf_dqn_safety {
+
+enum class ObstacleKind { kPerson, kUnknown };
+
+// Something to keep away from, in base_link (x forward, y left) now: its nearest surface
+// point and its velocity over the ground expressed in base_link axes.
+struct Obstacle {
+  double x = 0.0, y = 0.0;
+  double vx = 0.0, vy = 0.0;  // m/s
+  ObstacleKind kind = ObstacleKind::kPerson;
+  int id = -1;  // the track's id
+};
+
+struct Twist2D {
+  double v = 0.0;      // m/s forward
+  double omega = 0.0;  // rad/s, left positive
+};
+
+struct SsmConfig {
+  double reaction_time =
+      0.1;             // s, T_r: one control tick holds the command before the next decision
+  double decel = 0.5;  // m/s^2, braking the robot can count on (slower than it can brake)
+  double person_separation = 0.25;   // m, C + Z_d + Z_r for camera-labelled people
+  double unknown_separation = 0.15;  // m, the same for sonar returns no camera person explains
+  double slack = 0.02;           // m a motion may come closer than standing still (corner sweep)
+  double time_step = 0.05;       // s between predicted poses
+  int speed_steps = 20;          // the command is scaled by k / speed_steps, k = speed_steps..0
+  double back_away_speed = 0.0;  // m/s; > 0: back away from someone closing in when stopped
+  double robot_length = 0.455, robot_width = 0.381;  // m, body box centred on base_link
+};
+
+struct SsmDecision {
+  Twist2D command;
+  double scale = 1.0;  // of the learner's command (0 when turning in place or backing away)
+  std::string reason;  // "clear", "slowed for person 3", "stopped for sonar return 7", ...
+  int limiting = -1;   // id of the obstacle that limited the command, -1 if none
+};
+
+// Throws std::invalid_argument naming the field when a value is out of range.
+void checkSsmConfig(const SsmConfig& c);
+
+// The decision for the learner's command `wanted` given what is around.
+SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, const SsmConfig& c);
+
+// The smallest surface distance between the robot's body and an obstacle while the robot
+// follows `command` for the reaction time and then brakes, and the obstacle walks on at its
+// velocity (exposed for tests and the status message).
+double predictedSeparation(const Twist2D& command, const Obstacle& o, const SsmConfig& c);
+
+}  // namespace ekf_dqn_safety

@@ -1,0 +1,160 @@
+#include "ekf_dqn_safety/ssm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ekf_dqn_safety {
+namespace {
+
+// Time to brake a command to a standstill: the body's fastest point (the wheel side when
+// turning) decelerates at `decel`.
+double stopTime(const Twist2D& t, const SsmConfig& c) {
+  const double fastest = std::max(std::abs(t.v), std::abs(t.omega) * c.robot_width / 2.0);
+  return fastest / c.decel;
+}
+
+// How far along its command the robot has got at time t, in seconds of full command:
+// the reaction time at full speed, then a linear ramp down to zero over `stop`.
+double commandSeconds(double t, double reaction, double stop) {
+  if (t <= reaction) return t;
+  const double tau = std::min(t - reaction, stop);
+  return reaction + tau - (stop > 0.0 ? tau * tau / (2.0 * stop) : 0.0);
+}
+
+double bodyDistance(double px, double py, double x, double y, double theta, const SsmConfig& c) {
+  const double dx = px - x, dy = py - y;
+  const double cs = std::cos(theta), sn = std::sin(theta);
+  const double lx = cs * dx + sn * dy, ly = -sn * dx + cs * dy;
+  const double ex = std::max(std::abs(lx) - c.robot_length / 2.0, 0.0);
+  const double ey = std::max(std::abs(ly) - c.robot_width / 2.0, 0.0);
+  return std::hypot(ex, ey);
+}
+
+// Surface distance between the body and the obstacle at t = 0, dt, ..., horizon while the
+// robot follows `cmd` for the reaction time and then brakes, and the obstacle walks on.
+std::vector<double> separations(const Twist2D& cmd, const Obstacle& o, double horizon,
+                                const SsmConfig& c) {
+  const double stop = stopTime(cmd, c);
+  const int n = static_cast<int>(std::ceil(horizon / c.time_step - 1e-9));
+  std::vector<double> out;
+  out.reserve(static_cast<size_t>(n) + 1);
+  out.push_back(bodyDistance(o.x, o.y, 0.0, 0.0, 0.0, c));
+  for (int i = 1; i <= n; ++i) {
+    const double t = std::min(i * c.time_step, horizon);
+    const double g = commandSeconds(t, c.reaction_time, stop);
+    const double theta = cmd.omega * g;
+    double x = cmd.v * g, y = 0.0;
+    if (std::abs(cmd.omega) > 1e-9) {
+      const double r = cmd.v / cmd.omega;
+      x = r * std::sin(theta);
+      y = r * (1.0 - std::cos(theta));
+    }
+    out.push_back(bodyDistance(o.x + o.vx * t, o.y + o.vy * t, x, y, theta, c));
+  }
+  return out;
+}
+
+double required(const Obstacle& o, const SsmConfig& c) {
+  return o.kind == ObstacleKind::kPerson ? c.person_separation : c.unknown_separation;
+}
+
+std::string label(const Obstacle& o) {
+  return (o.kind == ObstacleKind::kPerson ? "person " : "sonar return ") + std::to_string(o.id);
+}
+
+}  // namespace
+
+void checkSsmConfig(const SsmConfig& c) {
+  auto need = [](bool ok, const char* field, const char* range) {
+    if (!ok) throw std::invalid_argument(std::string(field) + " must be " + range);
+  };
+  need(c.reaction_time >= 0.0 && std::isfinite(c.reaction_time), "reaction_time", ">= 0 s");
+  need(c.decel > 0.0 && std::isfinite(c.decel), "decel", "> 0 m/s^2");
+  need(c.person_separation >= 0.0 && std::isfinite(c.person_separation), "person_separation",
+       ">= 0 m");
+  need(c.unknown_separation >= 0.0 && std::isfinite(c.unknown_separation), "unknown_separation",
+       ">= 0 m");
+  need(c.slack >= 0.0 && c.slack < 0.2, "slack", "in [0, 0.2) m");
+  need(c.time_step > 0.0 && c.time_step <= 0.5, "time_step", "in (0, 0.5] s");
+  need(c.speed_steps >= 1 && c.speed_steps <= 1000, "speed_steps", "in [1, 1000]");
+  need(c.back_away_speed >= 0.0 && c.back_away_speed <= 1.0, "back_away_speed", "in [0, 1] m/s");
+  need(c.robot_length > 0.0 && c.robot_width > 0.0, "robot_length/robot_width", "> 0 m");
+}
+
+double predictedSeparation(const Twist2D& command, const Obstacle& o, const SsmConfig& c) {
+  const auto s = separations(command, o, c.reaction_time + stopTime(command, c), c);
+  return *std::min_element(s.begin(), s.end());
+}
+
+SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, const SsmConfig& c) {
+  SsmDecision d;
+  d.command = wanted;
+  d.reason = "clear";
+  if (around.empty()) return d;
+  // Every candidate is judged over the same window, the learner's command's protective
+  // time, against standing still at the same instants: wherever a person would come closer
+  // than the protective distance, the robot must not be nearer to them than if it stood.
+  // Turning in place may sweep a corner `slack` closer; a translation may not come closer
+  // at all, or the robot would creep into a person a little every tick.
+  const double horizon = c.reaction_time + stopTime(wanted, c);
+  std::vector<std::vector<double>> standing(around.size());
+  for (size_t i = 0; i < around.size(); ++i) standing[i] = separations({}, around[i], horizon, c);
+  // The obstacle that rules out a candidate, or -1 when the candidate is allowed.
+  auto blocker = [&](const Twist2D& cmd) {
+    const double slack = cmd.v == 0.0 ? c.slack : 1e-9;
+    for (size_t i = 0; i < around.size(); ++i) {
+      const auto s = separations(cmd, around[i], horizon, c);
+      const double need = required(around[i], c);
+      // Up to the instant they would touch a standing robot: a straight-line prediction
+      // after that walks them through the body.
+      for (size_t k = 0; k < s.size(); ++k) {
+        if (s[k] < need && s[k] < standing[i][k] - slack) return static_cast<int>(i);
+        if (standing[i][k] <= 0.0) break;
+      }
+    }
+    return -1;
+  };
+  int limiting = -1;
+  for (int k = c.speed_steps; k > 0; --k) {
+    const double scale = static_cast<double>(k) / c.speed_steps;
+    const Twist2D cmd{wanted.v * scale, wanted.omega * scale};
+    const int b = blocker(cmd);
+    if (b < 0) {
+      d.command = cmd;
+      d.scale = scale;
+      if (limiting >= 0) {
+        d.reason = "slowed for " + label(around[limiting]);
+        d.limiting = around[limiting].id;
+      }
+      return d;
+    }
+    limiting = b;
+  }
+  d.scale = 0.0;
+  d.limiting = around[limiting].id;
+  const Obstacle& o = around[limiting];
+  if (wanted.omega != 0.0 && blocker({0.0, wanted.omega}) < 0) {
+    d.command = {0.0, wanted.omega};
+    d.reason = "turning in place, away from " + label(o);
+    return d;
+  }
+  if (c.back_away_speed > 0.0) {
+    const Twist2D back{-c.back_away_speed, 0.0};
+    // Worth it when it leaves more room at the instant they would come closest.
+    const auto away = separations(back, o, horizon, c);
+    const auto& still = standing[static_cast<size_t>(limiting)];
+    const auto k =
+        static_cast<size_t>(std::min_element(still.begin(), still.end()) - still.begin());
+    if (blocker(back) < 0 && away[k] > still[k] + c.slack) {
+      d.command = back;
+      d.reason = "backing away from " + label(o);
+      return d;
+    }
+  }
+  d.command = {};
+  d.reason = "stopped for " + label(o);
+  return d;
+}
+
+}  // namespace ekf_dqn_safety

@@ -1,0 +1,141 @@
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "ekf_dqn_safety/ssm.h"
+
+using namespace ekf_dqn_safety;
+
+namespace {
+
+// The paper's "forward" action: both wheels at 3 rad/s, 0.29 m/s.
+const Twist2D kForward{0.2925, 0.0};
+
+Obstacle person(double x, double y, double vx = 0.0, double vy = 0.0, int id = 1) {
+  Obstacle o;
+  o.x = x;
+  o.y = y;
+  o.vx = vx;
+  o.vy = vy;
+  o.kind = ObstacleKind::kPerson;
+  o.id = id;
+  return o;
+}
+
+}  // namespace
+
+TEST(Ssm, NothingAroundPassesTheCommand) {
+  const SsmDecision d = decide(kForward, {}, SsmConfig{});
+  EXPECT_EQ(d.command.v, kForward.v);
+  EXPECT_EQ(d.scale, 1.0);
+  EXPECT_EQ(d.reason, "clear");
+}
+
+TEST(Ssm, AFarPersonDoesNotSlowTheRobot) {
+  const SsmDecision d = decide(kForward, {person(4.0, 0.0, 0.5, 0.0)}, SsmConfig{});
+  EXPECT_EQ(d.scale, 1.0);
+}
+
+TEST(Ssm, ClosingPersonLimitsMoreThanTheSamePersonWalkingAway) {
+  const SsmConfig c;
+  // 0.95 m ahead of base_link: 0.72 m from the front bumper.
+  const SsmDecision closing = decide(kForward, {person(0.95, 0.0, -1.2, 0.0)}, c);
+  const SsmDecision leaving = decide(kForward, {person(0.95, 0.0, 1.2, 0.0)}, c);
+  EXPECT_LT(closing.scale, leaving.scale);
+  EXPECT_LT(closing.scale, 1.0);
+  EXPECT_EQ(leaving.scale, 1.0);
+  EXPECT_EQ(closing.limiting, 1);
+  EXPECT_NE(closing.reason.find("person 1"), std::string::npos) << closing.reason;
+}
+
+TEST(Ssm, ApproachSlowsDownBeforeItStops) {
+  const SsmConfig c;
+  double last = 1.0;
+  bool slowed = false;
+  // A person standing ahead, the robot closer and closer: the limit falls smoothly to 0.
+  for (double x = 1.2; x > 0.3; x -= 0.02) {
+    const double s = decide(kForward, {person(x, 0.0)}, c).scale;
+    EXPECT_LE(s, last + 1e-12) << "at " << x;
+    slowed = slowed || (s > 0.0 && s < 1.0);
+    last = s;
+  }
+  EXPECT_TRUE(slowed);
+  EXPECT_EQ(last, 0.0);
+}
+
+TEST(Ssm, PersonBehindDoesNotSlowTheRobotDrivingForward) {
+  // Right behind the rear bumper and walking after the robot faster than it drives.
+  const SsmDecision d = decide(kForward, {person(-0.35, 0.0, 1.0, 0.0)}, SsmConfig{});
+  EXPECT_EQ(d.scale, 1.0);
+  EXPECT_EQ(d.command.v, kForward.v);
+}
+
+TEST(Ssm, TurningAwayIsAllowedDrivingTowardIsNot) {
+  SsmConfig c;
+  const Obstacle left = person(0.2, 0.42);  // beside the front left corner, 0.23 m off
+  // Toward: forward and left into them.
+  const SsmDecision toward = decide({0.2925, 1.0}, {left}, c);
+  EXPECT_LT(toward.scale, 1.0);
+  // Away: a right turn in place swings the body away from them.
+  const SsmDecision away = decide({0.0, -1.0}, {left}, c);
+  EXPECT_EQ(away.scale, 1.0);
+  EXPECT_EQ(away.command.omega, -1.0);
+}
+
+TEST(Ssm, StoppedForwardMayStillTurnInPlace) {
+  // A person straight ahead inside the protective distance: no forward motion, but the
+  // learner's turn is kept when turning does not bring the body closer.
+  const SsmDecision d = decide({0.2, -0.8}, {person(0.40, 0.0)}, SsmConfig{});
+  EXPECT_EQ(d.scale, 0.0);
+  EXPECT_EQ(d.command.v, 0.0);
+  EXPECT_EQ(d.command.omega, -0.8);
+  EXPECT_NE(d.reason.find("turning in place"), std::string::npos) << d.reason;
+}
+
+TEST(Ssm, UnknownSonarReturnInsideTheDistanceStopsMotionTowardIt) {
+  Obstacle o = person(0.0, -0.30);  // 0.11 m right of the body, from a side sonar
+  o.kind = ObstacleKind::kUnknown;
+  o.id = 7;
+  const SsmConfig c;
+  // Turning right sweeps the body into it: refused.
+  const SsmDecision into = decide({0.1, -1.5}, {o}, c);
+  EXPECT_EQ(into.command.v, 0.0);
+  EXPECT_GE(into.command.omega, 0.0);
+  EXPECT_NE(into.reason.find("sonar return 7"), std::string::npos) << into.reason;
+  // Driving straight past it is not (a left turn is: it swings the rear right corner out).
+  EXPECT_EQ(decide(kForward, {o}, c).scale, 1.0);
+  EXPECT_LT(decide({0.2925, 0.5}, {o}, c).scale, 1.0);
+}
+
+TEST(Ssm, BacksAwayFromSomeoneClosingInWhenAllowed) {
+  SsmConfig c;
+  c.back_away_speed = 0.3;
+  const SsmDecision d = decide(kForward, {person(0.5, 0.0, -0.4, 0.0)}, c);
+  EXPECT_LT(d.command.v, 0.0);
+  EXPECT_NE(d.reason.find("backing away"), std::string::npos) << d.reason;
+  // Not into something behind.
+  Obstacle wall = person(-0.30, 0.0);
+  wall.kind = ObstacleKind::kUnknown;
+  wall.id = 2;
+  EXPECT_EQ(decide(kForward, {person(0.5, 0.0, -0.4, 0.0), wall}, c).command.v, 0.0);
+}
+
+TEST(Ssm, PredictedSeparationFollowsBothMotions) {
+  const SsmConfig c;
+  // Standing still, a person 1 m ahead of the bumper walking in at 1 m/s for 0.1 s.
+  EXPECT_NEAR(predictedSeparation({}, person(1.2275, 0.0, -1.0, 0.0), c), 0.9, 1e-9);
+  // Driving at 0.29 m/s toward a standing one: reaction 0.1 s + braking 0.585 s,
+  // 0.029 + 0.0856 m of travel.
+  const double travel = 0.2925 * 0.1 + 0.2925 * 0.2925 / (2 * c.decel);
+  EXPECT_NEAR(predictedSeparation(kForward, person(1.2275, 0.0), c), 1.0 - travel, 2e-3);
+}
+
+TEST(Ssm, ConfigurationIsChecked) {
+  SsmConfig c;
+  c.decel = 0.0;
+  EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
+  c = SsmConfig{};
+  c.speed_steps = 0;
+  EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
+  EXPECT_NO_THROW(checkSsmConfig(SsmConfig{}));
+}
