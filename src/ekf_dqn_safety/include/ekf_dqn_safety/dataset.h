@@ -27,6 +27,12 @@ struct DatasetConfig {
   std::vector<ekf_dqn_sim::WorldConfig> file_worlds;
   double file_world_share = 0.0;
   ekf_dqn_sim::CameraConfig camera;
+  // Where people are, for the column locator: the image is cut into `column_bins` equal
+  // vertical strips; a strip is positive when at least `column_min_pixels` of its pixels
+  // show a person whose true depth is within the camera's range (a person beyond it has no
+  // depth reading, so the locator could not place them). Labels only: the draw is unchanged.
+  int column_bins = 20;
+  int column_min_pixels = 2;
 };
 
 // How the scene of a frame was set up; the label still comes from the render.
@@ -41,6 +47,11 @@ struct LabelledFrame {
   double nearest_distance = -1.0;
   int nearest_pixels = 0;
   int people_visible = 0;
+  // Per column bin (DatasetConfig::column_bins): 1 when a person in the camera's range is
+  // seen there, and the nearest such person pixel's noise-free depth along the optical axis
+  // (m; -1 when the bin is negative).
+  std::vector<std::uint8_t> column_person;
+  std::vector<float> column_depth;
   Scene scene = Scene::kEmpty;
   std::string world;
   ekf_dqn_sim::Pose2D pose;

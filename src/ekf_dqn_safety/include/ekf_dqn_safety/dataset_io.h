@@ -1,5 +1,5 @@
 // Reading the camera block of config/sensors.yaml and writing a dataset folder
-// (rgb.u8, depth.f32, labels.csv, meta.yaml) that training/dataset_io.py reads.
+// (rgb.u8, depth.f32, labels.csv, columns.csv, meta.yaml) that training/dataset_io.py reads.
 #pragma once
 
 #include <fstream>
@@ -27,7 +27,8 @@ class DatasetWriter {
 
  private:
   std::string dir_;
-  std::ofstream rgb_, depth_, labels_;
+  std::ofstream rgb_, depth_, labels_, columns_;
+  int bins_ = -1;  // from the first frame: every frame must have as many
 };
 
 }  // namespace ekf_dqn_safety

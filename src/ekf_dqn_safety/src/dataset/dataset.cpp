@@ -90,6 +90,28 @@ bool freeForPerson(const WorldConfig& w, const Bounds& b, const Pose2D& robot,
   return true;
 }
 
+// Column-bin labels from the noise-free render: the mask says whose pixel it is, the exact
+// depth says whether the camera would have measured it.
+void labelColumns(const DatasetConfig& cfg, const std::vector<int16_t>& mask, LabelledFrame& f) {
+  const int w = f.frame.width, h = f.frame.height, bins = cfg.column_bins;
+  std::vector<int> count(static_cast<size_t>(bins), 0);
+  f.column_person.assign(static_cast<size_t>(bins), 0);
+  f.column_depth.assign(static_cast<size_t>(bins), -1.0f);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const size_t k = static_cast<size_t>(v * w + u);
+      const float z = f.frame.depth[k];
+      if (mask[k] < 0 || !(z >= cfg.camera.min_depth && z <= cfg.camera.max_depth)) continue;
+      const size_t b = static_cast<size_t>(u * bins / w);
+      ++count[b];
+      if (f.column_depth[b] < 0 || z < f.column_depth[b]) f.column_depth[b] = z;
+    }
+  for (size_t b = 0; b < count.size(); ++b) {
+    f.column_person[b] = count[b] >= cfg.column_min_pixels;
+    if (!f.column_person[b]) f.column_depth[b] = -1.0f;
+  }
+}
+
 }  // namespace
 
 const char* sceneName(Scene s) {
@@ -164,6 +186,8 @@ DatasetGenerator::DatasetGenerator(DatasetConfig config) : cfg_(std::move(config
     throw std::invalid_argument("need min_distance < near_distance < max_distance");
   if (cfg_.file_world_share > 0 && cfg_.file_worlds.empty())
     throw std::invalid_argument("file_world_share > 0 needs at least one world file");
+  if (cfg_.column_bins < 1 || cfg_.column_bins > cfg_.camera.width || cfg_.column_min_pixels < 1)
+    throw std::invalid_argument("need 1 <= column_bins <= camera width, column_min_pixels >= 1");
 }
 
 LabelledFrame DatasetGenerator::frame(int i) {
@@ -288,6 +312,7 @@ LabelledFrame DatasetGenerator::frame(int i) {
       ++stats_.rejected;
       continue;
     }
+    labelColumns(cfg_, mask, out);
     Rng noise(streamSeed(cfg_.seed, "noise", static_cast<std::uint64_t>(i)));
     ekf_dqn_sim::applyDepthNoise(out.frame, cfg_.camera, noise);
     out.near = near;

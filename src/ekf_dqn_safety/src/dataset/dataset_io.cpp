@@ -59,7 +59,10 @@ DatasetWriter::DatasetWriter(const std::string& dir) : dir_(dir) {
   rgb_.open(dir + "/rgb.u8", std::ios::binary);
   depth_.open(dir + "/depth.f32", std::ios::binary);
   labels_.open(dir + "/labels.csv");
-  if (!rgb_ || !depth_ || !labels_) throw std::runtime_error("cannot write the dataset in " + dir);
+  // Its own file, so labels.csv and meta.yaml stay what earlier tools and models read.
+  columns_.open(dir + "/columns.csv");
+  if (!rgb_ || !depth_ || !labels_ || !columns_)
+    throw std::runtime_error("cannot write the dataset in " + dir);
   labels_ << "index,near,nearest_distance,nearest_pixels,people_visible,scene,world,x,y,theta\n";
 }
 
@@ -71,6 +74,21 @@ void DatasetWriter::add(int index, const LabelledFrame& f) {
   labels_ << index << ',' << (f.near ? 1 : 0) << ',' << f.nearest_distance << ','
           << f.nearest_pixels << ',' << f.people_visible << ',' << sceneName(f.scene) << ','
           << f.world << ',' << f.pose.x << ',' << f.pose.y << ',' << f.pose.theta << '\n';
+  const int bins = static_cast<int>(f.column_person.size());
+  if (bins_ < 0) {
+    bins_ = bins;
+    columns_ << "index";
+    for (int b = 0; b < bins; ++b) columns_ << ",person_" << b;
+    for (int b = 0; b < bins; ++b) columns_ << ",depth_" << b;
+    columns_ << '\n';
+  }
+  if (bins != bins_ || f.column_depth.size() != f.column_person.size())
+    throw std::runtime_error("frame " + std::to_string(index) + " has " + std::to_string(bins) +
+                             " column bins, the dataset " + std::to_string(bins_));
+  columns_ << index;
+  for (int b = 0; b < bins; ++b) columns_ << ',' << int(f.column_person[static_cast<size_t>(b)]);
+  for (int b = 0; b < bins; ++b) columns_ << ',' << f.column_depth[static_cast<size_t>(b)];
+  columns_ << '\n';
 }
 
 void DatasetWriter::finish(const DatasetConfig& cfg, const DatasetStats& stats,
@@ -78,7 +96,8 @@ void DatasetWriter::finish(const DatasetConfig& cfg, const DatasetStats& stats,
   rgb_.close();
   depth_.close();
   labels_.close();
-  if (!rgb_ || !depth_ || !labels_) throw std::runtime_error("write error in " + dir_);
+  columns_.close();
+  if (!rgb_ || !depth_ || !labels_ || !columns_) throw std::runtime_error("write error in " + dir_);
   YAML::Emitter y;
   y << YAML::BeginMap;
   y << YAML::Key << "command" << YAML::Value << command_line;

@@ -14,11 +14,14 @@ class DatasetError(RuntimeError):
 
 
 class Dataset:
-    def __init__(self, rgb, depth, labels, meta):
+    def __init__(self, rgb, depth, labels, meta, columns=None):
         self.rgb = rgb          # N x H x W x 3 uint8
         self.depth = depth      # N x H x W float32 metres, NaN = no reading
         self.labels = labels    # dict column -> numpy array
         self.meta = meta
+        # (person N x B int64, depth N x B float32 with -1 = no person) from columns.csv,
+        # or None for datasets written before the column labels existed.
+        self.columns = columns
 
     def __len__(self):
         return len(self.rgb)
@@ -49,4 +52,23 @@ def load(folder):
         values = [r[col] for r in rows]
         labels[col] = np.array(values if col in ('scene', 'world') else
                                [float(v) for v in values])
-    return Dataset(rgb.reshape(n, h, w, 3), depth.reshape(n, h, w), labels, meta)
+    return Dataset(rgb.reshape(n, h, w, 3), depth.reshape(n, h, w), labels, meta,
+                   load_columns(folder, n))
+
+
+def load_columns(folder, frames):
+    path = os.path.join(folder, 'columns.csv')
+    if not os.path.isfile(path):
+        return None
+    with open(path) as f:
+        header = f.readline().strip().split(',')
+    bins = (len(header) - 1) // 2
+    expected = ['index'] + ['person_%d' % b for b in range(bins)] + [
+        'depth_%d' % b for b in range(bins)]
+    if header != expected:
+        raise DatasetError('%s: unexpected header' % path)
+    table = np.loadtxt(path, delimiter=',', skiprows=1, ndmin=2)
+    if table.shape != (frames, 1 + 2 * bins) or np.any(table[:, 0] != np.arange(frames)):
+        raise DatasetError('%s does not match meta.yaml' % path)
+    return (table[:, 1:1 + bins].astype(np.int64),
+            table[:, 1 + bins:].astype(np.float32))

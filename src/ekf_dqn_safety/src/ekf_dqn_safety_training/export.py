@@ -9,8 +9,8 @@ from . import model
 OPSET = 10
 
 
-def export_onnx(net, path, height, width):
-    wrapped = model.WithSoftmax(net).eval()
+def export_onnx(net, path, height, width, wrapper=model.WithSoftmax):
+    wrapped = wrapper(net).eval()
     torch.onnx.export(wrapped, torch.zeros(1, 4, height, width), path, opset_version=OPSET,
                       input_names=['rgbd'], output_names=['p'])
 
@@ -24,8 +24,8 @@ def opencv_probabilities(onnx_path, inputs):
     return np.array(out)
 
 
-def parity(net, onnx_path, inputs):
+def parity(net, onnx_path, inputs, wrapper=model.WithSoftmax):
     """Largest |p_opencv - p_torch| over the given inputs."""
     with torch.no_grad():
-        ref = model.WithSoftmax(net).eval()(torch.from_numpy(inputs)).numpy()
+        ref = wrapper(net).eval()(torch.from_numpy(inputs)).numpy()
     return float(np.max(np.abs(opencv_probabilities(onnx_path, inputs) - ref))), ref

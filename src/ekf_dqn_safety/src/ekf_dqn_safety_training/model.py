@@ -18,9 +18,10 @@ def widen_first_conv(conv):
     return wide
 
 
-def build(arch, pretrained_weights=None):
+def build(arch, pretrained_weights=None, outputs=2):
     """arch in ARCHS. pretrained_weights: a torchvision state dict path (MobileNetV2 only);
-    without it every weight is randomly initialised (trained from scratch)."""
+    without it every weight is randomly initialised (trained from scratch). outputs: the
+    head's width (2 classes for person_near, one logit per column bin for person_columns)."""
     if arch not in ARCHS:
         raise ValueError('arch must be one of %s, got %r' % (', '.join(ARCHS), arch))
     if arch == 'mobilenet_v2':
@@ -28,13 +29,13 @@ def build(arch, pretrained_weights=None):
         if pretrained_weights:
             net.load_state_dict(torch.load(pretrained_weights, map_location='cpu'))
         net.features[0][0] = widen_first_conv(net.features[0][0])
-        net.classifier[1] = torch.nn.Linear(net.last_channel, 2)
+        net.classifier[1] = torch.nn.Linear(net.last_channel, outputs)
         return net
     if pretrained_weights:
         raise ValueError('no pretrained weights are available here for %s' % arch)
     net = getattr(torchvision.models, arch)()
     net.conv1 = widen_first_conv(net.conv1)
-    net.fc = torch.nn.Linear(net.fc.in_features, 2)
+    net.fc = torch.nn.Linear(net.fc.in_features, outputs)
     return net
 
 
@@ -47,3 +48,14 @@ class WithSoftmax(torch.nn.Module):
 
     def forward(self, x):
         return torch.softmax(self.net(x), dim=1)
+
+
+class WithSigmoid(torch.nn.Module):
+    """What the column model exports: p(person in bin) per bin instead of logits."""
+
+    def __init__(self, net):
+        super().__init__()
+        self.net = net
+
+    def forward(self, x):
+        return torch.sigmoid(self.net(x))

@@ -1,5 +1,11 @@
-"""MODEL_CARD.md of the committed classifier, written from the training run's numbers."""
-from . import metrics
+"""MODEL_CARD.md of the committed models, written from the training runs' numbers: the
+person_near classifier first, then, after COLUMNS_MARKER, the person_columns locator model.
+Each writer keeps the other's part."""
+import os
+
+from . import column_metrics, metrics
+
+COLUMNS_MARKER = '<!-- person_columns: written by train_locator.py -->'
 
 TEMPLATE = """# Model card: person_near (safety module classifier)
 
@@ -89,5 +95,101 @@ def write(path, info, size_bytes):
         kept=info['kept_epoch'], epochs=info['config']['epochs'], held_out='\n'.join(held),
         seed=info['config']['seed'], lr=info['config']['lr'], batch=info['config']['batch'],
         minutes=info['training_seconds'] / 60.0)
+    _, columns = _split(path)
     with open(path, 'w') as f:
-        f.write(text)
+        f.write(text + columns)
+
+
+def _split(path):
+    """(person_near part, person_columns part with its marker) of an existing card."""
+    if not os.path.isfile(path):
+        return '', ''
+    with open(path) as f:
+        text = f.read()
+    at = text.find(COLUMNS_MARKER)
+    return (text, '') if at < 0 else (text[:at], '\n' + text[at:])
+
+
+COLUMNS_TEMPLATE = """{marker}
+# Model card: person_columns (where people are, for ColumnLocator)
+
+Written by `{command}`; every number below comes from that run (`person_columns.yaml`
+holds them all).
+
+## What it does
+Splits the {w} x {h} RGB-D frame into {bins} vertical strips of {strip} pixel columns and gives,
+per strip, p(a person within the camera's depth range, {dmin}-{dmax} m, is seen there).
+`ColumnLocator` (C++, `column_locator.h`) turns runs of strips with p >= {thr} into person
+points in base_link, ranging each run on the nearest valid depth above the horizon.
+
+## Model
+- Architecture: {arch} with its first convolution widened to RGB-D as in person_near, a
+  head of {bins} logits (one per strip), sigmoid in the graph; binary cross-entropy.
+- Pretraining: {pre}.
+- ONNX opset {opset}, {size:.1f} MB, sha256 `{sha}`. OpenCV DNN and PyTorch agree within
+  {parity:.1e} on {parity_frames} validation frames; `person_columns_samples*` holds 8 of them
+  for the C++ parity test.
+- Preprocessing: identical to person_near (same mean, std and depth clip).
+- Threshold {thr}: the best bin F1 on `val` among {thresholds}.
+
+## Data
+The person_near generator (`make_dataset`, same scenes: near, far, empty, beside, occluded,
+0-3 bystanders), with `--column-bins {bins} --column-min-pixels {minpix}`: `columns.csv`
+marks a strip when at least {minpix} of its pixels show a person whose noise-free depth lies
+in the camera's range; people beyond it have no depth reading and count as absent.
+Fewer frames and epochs than person_near to train in about half an hour on this machine.
+
+| split | seed | frames | frames with a person strip | person strips |
+|---|---|---|---|---|
+{splits}
+
+Training picks the epoch with the best `val` bin F1 (epoch {kept} of {epochs}; {minutes:.0f} min
+including dataset generation, 2 busy cores).
+
+## Held-out results (OpenCV DNN, threshold {thr}), per strip
+A strip's distance band is the person's depth when it shows one, else the depth the
+locator would report there (so false positives land where the robot would place them).
+Bearing: the left, centre and right thirds of the image.
+
+{held_out}
+
+## Reproduce
+`{command}` from the repository root after `make build` (defaults:
+`config/safety/locator_training.yaml`, work folder `runs/locator_training`); `--resume`
+continues from the last epoch.
+
+## What it is not for
+The same limits as person_near: simulated capsule people only. It also does not separate
+two people in one strip, and a person partly hidden can split into two runs.
+"""
+
+
+def write_columns(path, info, size_bytes):
+    held = []
+    for name, s in info['held_out'].items():
+        held.append('**%s**: %d frames, %d strips; precision %.2f %%, recall %.2f %%, F1 '
+                    '%.2f %%; %.2f %% of frames have every strip right; %d frames had no '
+                    'valid depth (not run, as in the node).\n\n%s\n' % (
+                        name, s['frames'], s['frames'] * s['bins'], 100 * s['precision'],
+                        100 * s['recall'], 100 * s['f1'], 100 * s['frames_exact'],
+                        s['frames_without_depth'], column_metrics.markdown(s)))
+    splits = []
+    for name, d in info['config']['datasets'].items():
+        st = info['dataset_stats'][name]
+        splits.append('| %s | %d | %d | %d | %d |' % (
+            name, d['seed'], st['frames'], st['frames_with_person_bins'], st['person_bins']))
+    text = COLUMNS_TEMPLATE.format(
+        marker=COLUMNS_MARKER, command=info['command'], w=info['input_width'],
+        h=info['input_height'], bins=info['bins'], strip=info['input_width'] // info['bins'],
+        dmin=info['camera_depth_range'][0], dmax=info['camera_depth_range'][1],
+        thr=info['threshold'], arch=info['arch'],
+        pre=('ImageNet, torchvision\'s weights from ' + info['pretrained_source'])
+        if info['pretrained'] else 'none (trained from scratch; not ImageNet-pretrained)',
+        opset=info['opset'], size=size_bytes / 1e6, sha=info['onnx_sha256'],
+        parity=info['parity_max_abs_diff'], parity_frames=64,
+        thresholds=info['config']['thresholds'], minpix=info['column_min_pixels'],
+        splits='\n'.join(splits), kept=info['kept_epoch'], epochs=info['config']['epochs'],
+        minutes=info['training_seconds'] / 60.0, held_out='\n'.join(held))
+    near, _ = _split(path)
+    with open(path, 'w') as f:
+        f.write(near.rstrip('\n') + '\n\n' + text)

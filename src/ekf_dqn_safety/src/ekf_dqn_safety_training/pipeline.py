@@ -41,7 +41,7 @@ def check_config(cfg):
                 name, ', '.join(sorted(DATASET_KEYS - {'frames', 'seed'}))))
 
 
-def make_dataset(binary, root, cfg, name, work):
+def make_dataset(binary, root, cfg, name, work, extra=()):
     d = cfg['datasets'][name]
     out = os.path.join(work, 'datasets', name)
     cmd = [binary, '--out', out, '--frames', str(d['frames']), '--seed', str(d['seed']),
@@ -52,6 +52,7 @@ def make_dataset(binary, root, cfg, name, work):
         cmd += ['--world', os.path.join(root, w)]
     if 'file_world_share' in d:
         cmd += ['--file-world-share', str(d['file_world_share'])]
+    cmd += list(extra)
     meta = os.path.join(out, 'meta.yaml')
     if os.path.isfile(meta):
         with open(meta) as f:

@@ -26,11 +26,11 @@ def predict(net, inputs, batch=256):
 
 class Trainer:
     def __init__(self, arch, pretrained_weights, out_dir, seed=0, epochs=5, batch=64, lr=5e-4,
-                 log=print):
+                 log=print, outputs=2):
         self.arch, self.out_dir, self.seed = arch, out_dir, seed
         self.epochs, self.batch, self.lr, self.log = epochs, batch, lr, log
         seed_everything(seed)
-        self.net = model.build(arch, pretrained_weights)
+        self.net = model.build(arch, pretrained_weights, outputs)
         self.opt = torch.optim.Adam(self.net.parameters(), lr=lr)
         self.sched = torch.optim.lr_scheduler.CosineAnnealingLR(self.opt, T_max=epochs)
         self.epoch = 0
@@ -68,6 +68,22 @@ class Trainer:
         self.log('resumed %s after epoch %d' % (self.checkpoint_path, self.epoch))
         return True
 
+    def loss(self, logits, y):
+        return torch.nn.functional.cross_entropy(logits, y)
+
+    def flip_labels(self, y, flip):
+        """Labels of mirrored images: a frame's class does not change."""
+        return y
+
+    def validate(self, x_val, y_val, dist_val):
+        """(score the best epoch is kept by, history fields, log text)."""
+        p = predict(self.net, x_val)
+        s = metrics.summary(y_val, p >= 0.5, dist_val)
+        return s['accuracy'], {'val_accuracy': s['accuracy'],
+                               'val_recall_within_0.8m': s['recall_within_0.8m']}, (
+            'val accuracy %.4f, recall <= 0.8 m %.4f' % (s['accuracy'],
+                                                         s['recall_within_0.8m'] or 0))
+
     def fit(self, x_train, y_train, x_val, y_val, dist_val):
         n = len(x_train)
         while self.epoch < self.epochs:
@@ -80,27 +96,23 @@ class Trainer:
                 # Mirror images are as real as the originals: flip half of each batch.
                 flip = torch.from_numpy(np.random.rand(len(idx)) < 0.5)
                 x[flip] = torch.flip(x[flip], dims=[3])
-                y = torch.from_numpy(y_train[idx])
+                y = self.flip_labels(torch.from_numpy(y_train[idx]), flip)
                 self.opt.zero_grad()
-                loss = torch.nn.functional.cross_entropy(self.net(x), y)
+                loss = self.loss(self.net(x), y)
                 loss.backward()
                 self.opt.step()
                 total += loss.item() * len(idx)
             self.sched.step()
             self.epoch += 1
-            p = predict(self.net, x_val)
-            s = metrics.summary(y_val, p >= 0.5, dist_val)
-            self.history.append({'epoch': self.epoch, 'train_loss': total / n,
-                                 'val_accuracy': s['accuracy'],
-                                 'val_recall_within_0.8m': s['recall_within_0.8m'],
-                                 'seconds': time.time() - t0})
-            self.log('epoch %d/%d: train loss %.4f, val accuracy %.4f, recall <= 0.8 m %.4f '
-                     '(%.0f s)' % (self.epoch, self.epochs, total / n, s['accuracy'],
-                                   s['recall_within_0.8m'] or 0, time.time() - t0))
-            if self.best is None or s['accuracy'] > self.best[0]:
-                self.best = (s['accuracy'], self.epoch,
+            score, fields, text = self.validate(x_val, y_val, dist_val)
+            self.history.append(dict({'epoch': self.epoch, 'train_loss': total / n}, **fields,
+                                     seconds=time.time() - t0))
+            self.log('epoch %d/%d: train loss %.4f, %s (%.0f s)' % (
+                self.epoch, self.epochs, total / n, text, time.time() - t0))
+            if self.best is None or score > self.best[0]:
+                self.best = (score, self.epoch,
                              {k: v.clone() for k, v in self.net.state_dict().items()})
             self.save()
         self.net.load_state_dict(self.best[2])
-        self.log('kept epoch %d (val accuracy %.4f)' % (self.best[1], self.best[0]))
+        self.log('kept epoch %d (validation score %.4f)' % (self.best[1], self.best[0]))
         return self.net

@@ -2,6 +2,7 @@
 //   make_dataset --out DIR --frames N --seed S [--sensors config/sensors.yaml]
 //                [--world FILE ...] [--file-world-share X] [--near-distance M]
 //                [--min-visible-fraction F] [--frames-per-world K]
+//                [--column-bins B] [--column-min-pixels P]
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -17,7 +18,8 @@ namespace {
   std::fprintf(stderr,
                "make_dataset: %s\nusage: make_dataset --out DIR --frames N --seed S "
                "[--sensors FILE] [--world FILE]... [--file-world-share X] [--near-distance M] "
-               "[--min-visible-fraction F] [--frames-per-world K]\n",
+               "[--min-visible-fraction F] [--frames-per-world K] "
+               "[--column-bins B] [--column-min-pixels P]\n",
                why.c_str());
   std::exit(2);
 }
@@ -59,6 +61,10 @@ int main(int argc, char** argv) {
       cfg.min_visible_fraction = number(flag, v);
     else if (flag == "--frames-per-world")
       cfg.frames_per_world = static_cast<int>(number(flag, v));
+    else if (flag == "--column-bins")
+      cfg.column_bins = static_cast<int>(number(flag, v));
+    else if (flag == "--column-min-pixels")
+      cfg.column_min_pixels = static_cast<int>(number(flag, v));
     else
       usage("unknown option " + flag);
   }
