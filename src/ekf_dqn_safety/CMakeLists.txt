@@ -25,6 +25,7 @@ catkin_package(
 add_library(safety_core
   src/core/braking_policy.cpp
   src/core/classifier.cpp
+  src/core/column_locator.cpp
   src/core/model_info.cpp
   src/core/person_locator.cpp
   src/core/preprocess.cpp
@@ -83,11 +84,13 @@ if(CATKIN_ENABLE_TESTING)
     test/test_preprocess.cpp
     test/test_classifier.cpp
     test/test_person_locator.cpp
+    test/test_column_locator.cpp
   )
   target_link_libraries(test_safety_core safety_core GTest::gtest_main)
   target_compile_definitions(test_safety_core PRIVATE MODEL_DIR="${_pkg_real}/models"
     FIXTURES="${_pkg_real}/test/fixtures")
-  catkin_add_gtest(test_safety_dataset test/test_dataset.cpp test/test_model_accuracy.cpp)
+  catkin_add_gtest(test_safety_dataset test/test_dataset.cpp test/test_model_accuracy.cpp
+    test/test_column_locator_render.cpp)
   target_link_libraries(test_safety_dataset safety_dataset safety_core GTest::gtest_main)
   add_rostest(test/bad_start.test DEPENDENCIES safety_node)
   target_compile_definitions(test_safety_dataset PRIVATE MODEL_DIR="${_pkg_real}/models"

@@ -1,4 +1,5 @@
-// The sample frames training committed beside the model (samples_*.{u8,f32}, samples.yaml):
+// The sample frames training committed beside a model (samples_*.{u8,f32}, samples.yaml;
+// person_columns_samples* for the column model):
 // what PyTorch computed on them is what safety_core must compute.
 #pragma once
 
@@ -18,17 +19,20 @@ struct ModelSamples {
   std::vector<int> near;
   std::vector<double> p_near_torch;
 
-  explicit ModelSamples(const std::string& dir) {
-    const YAML::Node y = YAML::LoadFile(dir + "/samples.yaml");
-    frames = y["frames"].as<int>();
-    width = y["width"].as<int>();
-    height = y["height"].as<int>();
-    near = y["near"].as<std::vector<int>>();
-    p_near_torch = y["p_near_torch"].as<std::vector<double>>();
+  YAML::Node yaml;  // the whole description, for the keys a model's samples add
+
+  // prefix: "samples" (person_near) or "person_columns_samples".
+  explicit ModelSamples(const std::string& dir, const std::string& prefix = "samples") {
+    yaml = YAML::LoadFile(dir + "/" + prefix + ".yaml");
+    frames = yaml["frames"].as<int>();
+    width = yaml["width"].as<int>();
+    height = yaml["height"].as<int>();
+    if (yaml["near"]) near = yaml["near"].as<std::vector<int>>();
+    if (yaml["p_near_torch"]) p_near_torch = yaml["p_near_torch"].as<std::vector<double>>();
     const std::size_t px = static_cast<std::size_t>(frames) * width * height;
-    rgb = read<std::uint8_t>(dir + "/samples_rgb.u8", px * 3);
-    depth = read<float>(dir + "/samples_depth.f32", px);
-    input = read<float>(dir + "/samples_input.f32", px * 4);
+    rgb = read<std::uint8_t>(dir + "/" + prefix + "_rgb.u8", px * 3);
+    depth = read<float>(dir + "/" + prefix + "_depth.f32", px);
+    input = read<float>(dir + "/" + prefix + "_input.f32", px * 4);
   }
 
   ekf_dqn_safety::FrameView view(int i) const {

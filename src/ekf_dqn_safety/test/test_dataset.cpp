@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -75,4 +76,44 @@ TEST(Dataset, RejectsImpossibleConfig) {
   c = DatasetConfig();
   c.file_world_share = 0.5;
   EXPECT_THROW(DatasetGenerator g(c), std::invalid_argument);
+}
+
+TEST(Dataset, ColumnLabelsComeFromTheMaskAndLeaveTheFramesAlone) {
+  DatasetConfig a = small(8), b = small(8);
+  b.column_bins = 10;
+  b.column_min_pixels = 5;
+  DatasetGenerator ga(a), gb(b);
+  int positive = 0;
+  for (int i = 0; i < 12; ++i) {
+    const auto fa = ga.frame(i), fb = gb.frame(i);
+    // The bins are labels only: the frame and its other labels do not change.
+    EXPECT_EQ(fa.frame.rgb, fb.frame.rgb) << i;
+    EXPECT_EQ(fa.near, fb.near) << i;
+    ASSERT_EQ(fa.column_person.size(), 20u);
+    ASSERT_EQ(fb.column_person.size(), 10u);
+    for (size_t k = 0; k < fa.column_person.size(); ++k) {
+      if (fa.column_person[k]) {
+        ++positive;
+        EXPECT_GE(fa.column_depth[k], a.camera.min_depth) << i;
+        EXPECT_LE(fa.column_depth[k], a.camera.max_depth) << i;
+      } else {
+        EXPECT_EQ(fa.column_depth[k], -1.0f) << i;
+      }
+    }
+    // Coarser bins with a stricter pixel count mark no strip the finer ones left empty.
+    for (size_t k = 0; k < fb.column_person.size(); ++k) {
+      if (fb.column_person[k]) {
+        EXPECT_TRUE(fa.column_person[2 * k] || fa.column_person[2 * k + 1]) << i;
+      }
+    }
+    // A near person (>= 3 % of the frame, 0.3-1.2 m) in range marks at least one strip,
+    // unless they stand so close that most of them is nearer than the minimum range.
+    if (fa.near && fa.nearest_distance > 0.7) {
+      EXPECT_GT(std::count(fa.column_person.begin(), fa.column_person.end(), 1), 0) << i;
+    }
+  }
+  EXPECT_GT(positive, 0);
+  DatasetConfig bad = small(8);
+  bad.column_bins = 0;
+  EXPECT_THROW(DatasetGenerator g(bad), std::invalid_argument);
 }
