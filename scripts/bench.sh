@@ -29,9 +29,9 @@ section "EKF core (targets: predict + update <= 10 us, P = 2 prediction <= 5 us)
 section "EKF node, event mode, C++ sender: ceiling with none dropped (target >= 20000 msgs/s), CPU at a robot's rate, median latency stamp -> ekf/odom (target <= 1 ms)"
 /usr/bin/python3 src/ekf_dqn_estimation/bench/node_throughput.py || status=1
 
-section "safety classifier, cv::dnn per frame (target <= 5 ms median)"
-"$lib/ekf_dqn_safety/safety_bench" src/ekf_dqn_safety/models/person_near.yaml config/sensors.yaml ||
-  status=1
+section "safety classifier and column locator, cv::dnn per frame (target <= 5 ms median each)"
+"$lib/ekf_dqn_safety/safety_bench" src/ekf_dqn_safety/models/person_near.yaml config/sensors.yaml \
+  300 src/ekf_dqn_safety/models/person_columns.yaml || status=1
 
 section "safety node latency, frame + command to gated command (target <= 10 ms), stack ticks/s"
 /usr/bin/python3 src/ekf_dqn_safety/bench/node_latency.py || status=1
