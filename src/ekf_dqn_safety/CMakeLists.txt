@@ -69,6 +69,7 @@ add_dependencies(safety_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(safety_node safety_core ${catkin_LIBRARIES})
 install(TARGETS safety_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 catkin_install_python(PROGRAMS bench/node_latency.py scripts/train_classifier.py
+  scripts/train_locator.py
   test/bad_start_client.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
