@@ -95,6 +95,44 @@ TEST(ColumnBins, ADepthJumpSplitsARunAndGapsSeparateRuns) {
   EXPECT_EQ(pointsFromBins(p, im.view(), kCam, loose, 0.5f).size(), 2u);
 }
 
+TEST(ColumnBins, ANarrowFartherEdgeOfARunIsBackgroundANarrowNearerOneAPerson) {
+  Image im;
+  im.fill(0, kW - 1, 0, kH - 1, 4.0f);  // the wall the network's strips spill onto
+  im.fill(20, 35, 0, 45, 1.5f);         // a person over bins 5-8
+  im.fill(44, 47, 0, 45, 2.6f);         // another over bin 11 only
+  // Bins 4 and 9-10 show only the wall beside the first person; bin 12 the wall again.
+  const auto p = bins({{4, 0.8f},
+                       {5, 0.9f},
+                       {6, 1.0f},
+                       {7, 1.0f},
+                       {8, 0.9f},
+                       {9, 0.7f},
+                       {10, 0.6f},
+                       {11, 0.9f},
+                       {12, 0.6f}});
+  const auto pts = pointsFromBins(p, im.view(), kCam, {}, 0.5f);
+  // Bins 9-10 are two bins wide: with edge_bins 1 they stay a (wall) point of their own.
+  ASSERT_EQ(pts.size(), 3u);
+  EXPECT_NEAR(pts[0].x, 1.60, 1e-6);
+  EXPECT_NEAR(kCam.bearing(27.5), std::atan2(pts[0].y, pts[0].x - 0.10), 1e-9);  // bins 5-8
+  EXPECT_NEAR(pts[1].x, 4.10, 1e-6);
+  EXPECT_NEAR(pts[2].x, 2.70, 1e-6);
+  ColumnLocatorOptions wider;
+  wider.edge_bins = 2;
+  const auto two = pointsFromBins(p, im.view(), kCam, wider, 0.5f);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_NEAR(two[1].x, 2.70, 1e-6);
+  // A narrow part nearer than its neighbours is never dropped (it may be a person in front);
+  // the wall strips on either side of it are.
+  Image front;
+  front.fill(0, kW - 1, 0, kH - 1, 3.0f);
+  front.fill(24, 27, 0, 45, 1.0f);  // bin 6 only
+  const auto near =
+      pointsFromBins(bins({{5, 0.9f}, {6, 0.9f}, {7, 0.9f}}), front.view(), kCam, {}, 0.5f);
+  ASSERT_EQ(near.size(), 1u);
+  EXPECT_NEAR(near[0].x, 1.10, 1e-6);
+}
+
 TEST(ColumnBins, NothingAboveThresholdOrNoReadingGivesNoPoint) {
   Image im;
   im.fill(0, kW - 1, 0, kH - 1, 2.0f);

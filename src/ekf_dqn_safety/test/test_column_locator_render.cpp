@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "ekf_dqn_safety/column_locator.h"
 #include "ekf_dqn_safety/dataset.h"
@@ -65,6 +67,23 @@ struct RenderedRoom {
 
 double distance(const PersonPoint& a, const Vec2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
+// p per strip and the points, for the failure messages.
+std::string describe(ColumnLocator& l, const ekf_dqn_sim::RgbdFrame& f,
+                     const std::vector<PersonPoint>& pts) {
+  std::string out = "p per strip:";
+  char buf[64];
+  for (float p : l.probabilities(makeBlob(frameView(f), l.info().model))) {
+    std::snprintf(buf, sizeof buf, " %.2f", p);
+    out += buf;
+  }
+  out += "; points:";
+  for (const auto& q : pts) {
+    std::snprintf(buf, sizeof buf, " (%.2f, %.2f, p %.2f)", q.x, q.y, q.confidence);
+    out += buf;
+  }
+  return out;
+}
+
 ColumnLocator locator(const RenderedRoom& s, ColumnLocatorOptions o = {}) {
   return ColumnLocator(MODEL_DIR "/person_columns.yaml", s.geometry(), o);
 }
@@ -76,7 +95,7 @@ TEST(ColumnLocatorRender, OnePersonIsOnePointAtTheirPlace) {
   const RenderedRoom s({p});
   auto l = locator(s);
   const auto pts = l.locate(frameView(s.frame));
-  ASSERT_EQ(pts.size(), 1u);
+  ASSERT_EQ(pts.size(), 1u) << describe(l, s.frame, pts);
   EXPECT_LT(distance(pts[0], s.surface(p)), 0.15) << pts[0].x << ", " << pts[0].y;
   EXPECT_GE(pts[0].confidence, l.threshold());
   // With the body radius as range offset the point is the person's centre.
@@ -90,8 +109,9 @@ TEST(ColumnLocatorRender, OnePersonIsOnePointAtTheirPlace) {
 TEST(ColumnLocatorRender, TwoPeopleSideBySideAtDifferentDepthsAreTwoPoints) {
   const Person near{{1.5, 0.2}, 0.2}, far{{3.0, -0.35}, 0.2};
   const RenderedRoom s({near, far});
-  const auto pts = locator(s).locate(frameView(s.frame));
-  ASSERT_EQ(pts.size(), 2u);
+  auto l = locator(s);
+  const auto pts = l.locate(frameView(s.frame));
+  ASSERT_EQ(pts.size(), 2u) << describe(l, s.frame, pts);
   // Left to right in the image: the near person (left, positive y) first.
   EXPECT_LT(distance(pts[0], s.surface(near)), 0.2) << pts[0].x << ", " << pts[0].y;
   EXPECT_LT(distance(pts[1], s.surface(far)), 0.2) << pts[1].x << ", " << pts[1].y;
@@ -99,7 +119,9 @@ TEST(ColumnLocatorRender, TwoPeopleSideBySideAtDifferentDepthsAreTwoPoints) {
 
 TEST(ColumnLocatorRender, AnEmptyRoomHasNobody) {
   const RenderedRoom s({});
-  EXPECT_TRUE(locator(s).locate(frameView(s.frame)).empty());
+  auto l = locator(s);
+  const auto pts = l.locate(frameView(s.frame));
+  EXPECT_TRUE(pts.empty()) << describe(l, s.frame, pts);
 }
 
 TEST(ColumnLocatorRender, AFrameOfTheWrongSizeIsAModelError) {

@@ -35,6 +35,9 @@ struct ColumnLocatorOptions {
   double horizon_row = -1.0;
   // Neighbouring bins whose nearest depths differ by more than this are different people.
   double depth_jump = 0.5;
+  // A part of a run at most this many bins wide and farther than every neighbouring part
+  // is the background beside a person (the network's strips spill over edges): dropped.
+  int edge_bins = 1;
   // Added to the measured range: 0 reports the person's nearest visible surface (what a
   // separation distance needs); a body radius (~0.2 m) would report their centre.
   double range_offset = 0.0;

@@ -64,9 +64,10 @@ std::vector<PersonPoint> pointsFromBins(const std::vector<float>& p, const Frame
     }
   }
 
-  std::vector<Segment> segments;
+  // Runs of bins at or above the threshold, each cut into parts where the range jumps.
+  std::vector<std::vector<Segment>> runs;
   bool open = false;
-  float last_depth = kNone;  // of the open segment's most recent bin that had a reading
+  float last_depth = kNone;  // of the open part's most recent bin that had a reading
   for (int b = 0; b < bins; ++b) {
     const size_t k = static_cast<size_t>(b);
     if (!(p[k] >= threshold)) {
@@ -74,19 +75,34 @@ std::vector<PersonPoint> pointsFromBins(const std::vector<float>& p, const Frame
       continue;
     }
     const float z = nearest[k];
+    if (!open) runs.emplace_back();
     const bool jump =
         open && z != kNone && last_depth != kNone && std::abs(z - last_depth) > options.depth_jump;
     if (!open || jump) {
-      segments.push_back({b, b, kNone, 0.0f});
+      runs.back().push_back({b, b, kNone, 0.0f});
       last_depth = kNone;
       open = true;
     }
-    Segment& s = segments.back();
+    Segment& s = runs.back().back();
     s.last = b;
     s.depth = std::min(s.depth, z);
     s.p = std::max(s.p, p[k]);
     if (z != kNone) last_depth = z;
   }
+
+  // The network's strips spill over a person's edges onto what is behind them: a narrow part
+  // farther than every neighbouring part of its run is that background, not another person.
+  // Nearer parts are always kept, so this can only ever drop the farther of two readings.
+  std::vector<Segment> segments;
+  for (const auto& run : runs)
+    for (size_t i = 0; i < run.size(); ++i) {
+      const Segment& s = run[i];
+      const bool narrow = s.last - s.first + 1 <= options.edge_bins;
+      const bool behind_left = i == 0 || run[i - 1].depth < s.depth;
+      const bool behind_right = i + 1 == run.size() || run[i + 1].depth < s.depth;
+      if (run.size() > 1 && narrow && behind_left && behind_right) continue;
+      segments.push_back(s);
+    }
 
   std::vector<PersonPoint> out;
   for (const Segment& s : segments) {
