@@ -2,11 +2,14 @@
 #   src/ekf_dqn_safety/scripts/train_locator.py            (this file is its default)
 # The person_near pipeline with a per-column-bin head. Fewer training frames and epochs
 # than person_near so that it trains in about half an hour on two shared cores; the
-# held-out sets are person_near's (same seeds and worlds).
+# held-out sets are person_near's (same seeds and worlds). The committed model was planned
+# for 3 epochs and stopped after 2 for time (an epoch took 11-19 min on the busy machine):
+# epochs 2 on a 3-epoch cosine schedule reproduces it.
 arch: mobilenet_v2
 pretrained: true
 seed: 0
-epochs: 3
+epochs: 2
+schedule_epochs: 3        # cosine learning-rate schedule length (>= epochs)
 batch: 64
 lr: 0.0005
 bins: 20                  # column bins across the image (80 px -> 4 columns each)

@@ -74,7 +74,8 @@ def test_columns_csv_is_read_and_checked(tmp_path):
 
 def test_locator_config_checks_name_the_problem():
     good = {'arch': 'mobilenet_v2', 'pretrained': True, 'seed': 0, 'epochs': 1, 'batch': 8,
-            'lr': 1e-3, 'bins': 20, 'column_min_pixels': 2, 'thresholds': [0.5],
+            'lr': 1e-3, 'schedule_epochs': 1, 'bins': 20, 'column_min_pixels': 2,
+            'thresholds': [0.5],
             'near_distance': 1.2, 'min_visible_fraction': 0.03, 'sensors': 'config/sensors.yaml',
             'datasets': {'train': {'frames': 10, 'seed': 1}, 'val': {'frames': 10, 'seed': 2}}}
     column_pipeline.check_config(good)
@@ -82,6 +83,8 @@ def test_locator_config_checks_name_the_problem():
         column_pipeline.check_config({k: v for k, v in good.items() if k != 'bins'})
     with pytest.raises(column_pipeline.PipelineError, match='bins'):
         column_pipeline.check_config(dict(good, bins=0))
+    with pytest.raises(column_pipeline.PipelineError, match='schedule_epochs'):
+        column_pipeline.check_config(dict(good, epochs=2))
 
 
 def test_each_card_writer_keeps_the_other_part(tmp_path):

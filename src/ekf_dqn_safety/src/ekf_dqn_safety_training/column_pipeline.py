@@ -12,8 +12,9 @@ from .pipeline import (PARITY_TOLERANCE, PipelineError, camera_depth_range, inpu
                        make_dataset)
 from . import preprocess
 
-KEYS = {'arch', 'pretrained', 'seed', 'epochs', 'batch', 'lr', 'bins', 'column_min_pixels',
-        'thresholds', 'near_distance', 'min_visible_fraction', 'sensors', 'datasets'}
+KEYS = {'arch', 'pretrained', 'seed', 'epochs', 'schedule_epochs', 'batch', 'lr', 'bins',
+        'column_min_pixels', 'thresholds', 'near_distance', 'min_visible_fraction', 'sensors',
+        'datasets'}
 SPLITS = ('train', 'val')
 SAMPLES = 8
 PARITY_FRAMES = 64
@@ -28,6 +29,8 @@ def check_config(cfg):
             sorted(unknown), sorted(missing)))
     if cfg['arch'] not in model.ARCHS:
         raise PipelineError('arch must be one of %s' % ', '.join(model.ARCHS))
+    if cfg['schedule_epochs'] < cfg['epochs']:
+        raise PipelineError('schedule_epochs must be >= epochs')
     if not isinstance(cfg['bins'], int) or cfg['bins'] < 1:
         raise PipelineError('bins must be a positive integer')
     for split in SPLITS:
@@ -108,12 +111,11 @@ def run(cfg, root, work, out_dir, binary, resume, log, command):
     y_val = data['val'].columns[0].astype(np.float32)
     trainer = ColumnTrainer(cfg['arch'], weights, os.path.join(work, cfg['arch']), cfg['bins'],
                             seed=cfg['seed'], epochs=cfg['epochs'], batch=cfg['batch'],
-                            lr=cfg['lr'], log=log)
+                            lr=cfg['lr'], log=log, schedule_epochs=cfg['schedule_epochs'])
     if resume:
         trainer.resume()
     net = trainer.fit(x_train, y_train, x_val, y_val, None)
     net.eval()
-    t_trained = time.time()
     threshold, scores = pick_threshold(predict_columns(net, x_val), y_val > 0.5,
                                        cfg['thresholds'])
     log('threshold %.2f (validation bin F1 %s)' % (threshold, ', '.join(
@@ -151,8 +153,9 @@ def run(cfg, root, work, out_dir, binary, resume, log, command):
         'camera_depth_range': camera_depth_range(os.path.join(root, cfg['sensors'])),
         'parity_max_abs_diff': worst, 'command': command, 'config': cfg,
         'history': trainer.history, 'kept_epoch': trainer.best[1],
-        'held_out': held_out, 'training_seconds': round(t_trained - t0),
-        'total_seconds': round(time.time() - t0),
+        # Fine-tuning time summed over epochs, so a resumed run reports all of it.
+        'training_seconds': round(sum(h['seconds'] for h in trainer.history)),
+        'held_out': held_out, 'seconds_this_run': round(time.time() - t0),
         'dataset_stats': {n: {'frames': int(len(d)),
                               'person_bins': int(d.columns[0].sum()),
                               'frames_with_person_bins': int((d.columns[0].sum(1) > 0).sum())}

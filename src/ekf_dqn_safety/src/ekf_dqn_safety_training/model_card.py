@@ -143,8 +143,10 @@ Fewer frames and epochs than person_near to train in about half an hour on this 
 |---|---|---|---|---|
 {splits}
 
-Training picks the epoch with the best `val` bin F1 (epoch {kept} of {epochs}; {minutes:.0f} min
-including dataset generation, 2 busy cores).
+Training picks the epoch with the best `val` bin F1 (epoch {kept} of {epochs}, on a cosine
+learning-rate schedule planned for {schedule} epochs; Adam lr {lr}, batch {batch}, seed {seed},
+random horizontal flips with the strip labels mirrored). Fine-tuning took {minutes:.0f} min on
+2 cores shared with other jobs (person_near: 16000 frames, 5 epochs, 57 min).
 
 ## Held-out results (OpenCV DNN, threshold {thr}), per strip
 A strip's distance band is the person's depth when it shows one, else the depth the
@@ -189,7 +191,9 @@ def write_columns(path, info, size_bytes):
         parity=info['parity_max_abs_diff'], parity_frames=64,
         thresholds=info['config']['thresholds'], minpix=info['column_min_pixels'],
         splits='\n'.join(splits), kept=info['kept_epoch'], epochs=info['config']['epochs'],
-        minutes=info['training_seconds'] / 60.0, held_out='\n'.join(held))
+        minutes=info['training_seconds'] / 60.0, held_out='\n'.join(held),
+        schedule=info['config']['schedule_epochs'], lr=info['config']['lr'],
+        batch=info['config']['batch'], seed=info['config']['seed'])
     near, _ = _split(path)
     with open(path, 'w') as f:
         f.write(near.rstrip('\n') + '\n\n' + text)

@@ -26,13 +26,16 @@ def predict(net, inputs, batch=256):
 
 class Trainer:
     def __init__(self, arch, pretrained_weights, out_dir, seed=0, epochs=5, batch=64, lr=5e-4,
-                 log=print, outputs=2):
+                 log=print, outputs=2, schedule_epochs=None):
         self.arch, self.out_dir, self.seed = arch, out_dir, seed
         self.epochs, self.batch, self.lr, self.log = epochs, batch, lr, log
         seed_everything(seed)
         self.net = model.build(arch, pretrained_weights, outputs)
         self.opt = torch.optim.Adam(self.net.parameters(), lr=lr)
-        self.sched = torch.optim.lr_scheduler.CosineAnnealingLR(self.opt, T_max=epochs)
+        # schedule_epochs > epochs: stop early on a longer cosine schedule (a run cut for time
+        # and then reproduced exactly).
+        self.sched = torch.optim.lr_scheduler.CosineAnnealingLR(
+            self.opt, T_max=schedule_epochs or epochs)
         self.epoch = 0
         self.best = None  # (val accuracy, epoch, state dict)
         self.history = []
