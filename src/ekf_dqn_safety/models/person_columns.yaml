@@ -124,7 +124,7 @@ held_out:
       precision: 0.51
       recall: 0.6163141993957704
       f1: 0.5581395348837209
-    - band: no depth above the horizon
+    - band: no depth above the horizon (no point)
       positives: 0
       tp: 0
       fp: 349
@@ -220,7 +220,7 @@ held_out:
       precision: 0.675
       recall: 0.6242774566473989
       f1: 0.6486486486486487
-    - band: no depth above the horizon
+    - band: no depth above the horizon (no point)
       positives: 0
       tp: 0
       fp: 154

@@ -57,7 +57,8 @@ def summary(person, predicted, band_depth):
         sel = np.isfinite(d) & (d >= lo) & (d < hi)
         bands.append(dict({'band': name}, **_prf(truth & sel, pred & sel)))
     sel = ~np.isfinite(d)
-    bands.append(dict({'band': 'no depth above the horizon'}, **_prf(truth & sel, pred & sel)))
+    bands.append(dict({'band': 'no depth above the horizon (no point)'},
+                      **_prf(truth & sel, pred & sel)))
     out['bands'] = bands
     where = np.broadcast_to(bearing_of_bins(truth.shape[1]), truth.shape)
     out['bearings'] = [dict({'bearing': b}, **_prf(truth & (where == b), pred & (where == b)))
