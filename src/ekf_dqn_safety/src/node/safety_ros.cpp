@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "ekf_dqn_safety/column_locator.h"
 #include "ekf_dqn_safety/near_locator.h"
 
 namespace ekf_dqn_safety {
@@ -60,7 +61,7 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.rejectUnknown();
   if (!(o.frame_wait > 0)) p.fail("frame_wait", "> 0");
   if (o.threads < 1) p.fail("threads", ">= 1");
-  if (o.locator != "near") p.fail("locator", "near");
+  if (o.locator != "near" && o.locator != "columns") p.fail("locator", "near or columns");
   if (o.enabled && o.model.empty()) p.fail("model", "set (the model's .yaml)");
   if (!(o.sonar_range > 0 && o.sonar_range <= 10)) p.fail("sonar_range", "in (0, 10] m");
   if (!(o.hfov_deg > 0 && o.hfov_deg < 180)) p.fail("camera/hfov_deg", "in (0, 180)");
@@ -146,10 +147,18 @@ std::vector<PersonPoint> sonarPoints(const sensor_msgs::PointCloud2& m, double r
   return out;
 }
 
+ModelInfo modelOf(const NodeOptions& o) {
+  return o.locator == "columns" ? loadColumnModelInfo(o.model).model : loadModelInfo(o.model);
+}
+
 std::unique_ptr<PersonLocator> makeLocator(const NodeOptions& o, const CameraGeometry& g) {
-  ModelInfo info = loadModelInfo(o.model);
-  const double horizon = (info.height - 1) / 2.0;
-  return std::make_unique<NearLocator>(info, g, o.braking.threshold, horizon);
+  if (o.locator == "columns") {
+    ColumnLocatorOptions c;
+    c.threads = o.threads;
+    return std::make_unique<ColumnLocator>(o.model, g, c);
+  }
+  const ModelInfo info = loadModelInfo(o.model);
+  return std::make_unique<NearLocator>(info, g, o.braking.threshold, (info.height - 1) / 2.0);
 }
 
 }  // namespace
@@ -168,7 +177,7 @@ SafetyRos::SafetyRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     return;
   }
   cv::setNumThreads(opt_.threads);
-  info_ = loadModelInfo(opt_.model);
+  info_ = modelOf(opt_);
   const ModelInfo& info = info_;
   camera_ = CameraGeometry::fromFov(opt_.hfov_deg, info.width, opt_.mount_x, opt_.mount_y);
   locator_ = makeLocator(opt_, camera_);
