@@ -1,7 +1,7 @@
 # Output of the camera safety module for one RGB-D frame or command.
 std_msgs/Header header        # stamp = stamp of the frame (or command) the decision belongs to
 bool braking                  # true while the safety module changes the learner's command (slows, stops or turns it; or brakes fail-safe)
-float32 p_person_near         # classifier probability that a person is near, in [0, 1]
+float32 p_person_near         # the perception backend's highest person score of the last frame, in [0, 1] (near: p(person near))
 float32 threshold             # probability above which the module brakes
 string reason                 # why it brakes or releases ("person near", "no frame", "released", ...)
 float32 inference_ms          # wall milliseconds of the last network inference

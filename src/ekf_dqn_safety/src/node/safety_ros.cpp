@@ -219,6 +219,9 @@ void SafetyRos::locate(const ImagePtr& rgb, const ImagePtr& depth) {
       people_ = locator_->locate(f);
       last_ms_ =
           std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      // The backend's highest person score this frame (near: its classifier's p).
+      last_p_ = 0.0f;
+      for (const auto& q : people_) last_p_ = std::max(last_p_, static_cast<float>(q.confidence));
       if (auto* near = dynamic_cast<NearLocator*>(locator_.get()))
         last_p_ = near->lastProbability();
       ++frames_;
