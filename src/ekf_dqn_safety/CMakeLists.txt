@@ -12,7 +12,7 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp
   sensor_msgs
 )
-find_package(OpenCV REQUIRED COMPONENTS core dnn)
+find_package(OpenCV REQUIRED COMPONENTS core dnn imgproc objdetect imgcodecs videoio)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
@@ -21,13 +21,17 @@ catkin_package(
   CATKIN_DEPENDS ekf_dqn_msgs ekf_dqn_sim geometry_msgs roscpp sensor_msgs
 )
 
-# ROS-free core: preprocessing, cv::dnn inference, braking policy, lockstep gate.
+# ROS-free core: preprocessing, cv::dnn inference, braking policy, lockstep gate, the
+# perception backends (trained classifier, SSD and HOG box detectors).
 add_library(safety_core
+  src/core/box_person_locator.cpp
   src/core/braking_policy.cpp
   src/core/classifier.cpp
+  src/core/hog_person_locator.cpp
   src/core/model_info.cpp
   src/core/person_locator.cpp
   src/core/preprocess.cpp
+  src/core/ssd_person_locator.cpp
 )
 target_include_directories(safety_core PUBLIC include)
 # OpenCV's imported targets carry their include paths to whoever links safety_core.
@@ -42,13 +46,27 @@ target_include_directories(safety_dataset PUBLIC include)
 target_include_directories(safety_dataset SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(safety_dataset PUBLIC safety_core ${catkin_LIBRARIES} yaml-cpp)
 
+# ROS-free evaluation of the box detectors on hand-annotated photos (test fixtures).
+add_library(safety_eval
+  src/eval/annotated_frames.cpp
+  src/eval/detection_metrics.cpp
+)
+target_include_directories(safety_eval PUBLIC include)
+target_link_libraries(safety_eval PUBLIC safety_core yaml-cpp)
+
+add_executable(person_eval src/tools/person_eval.cpp)
+target_link_libraries(person_eval safety_eval)
+add_executable(person_bench bench/person_bench.cpp)
+target_link_libraries(person_bench safety_eval)
+
 add_executable(make_dataset src/tools/make_dataset.cpp)
 target_link_libraries(make_dataset safety_dataset)
 
 add_executable(safety_bench bench/safety_bench.cpp)
 target_link_libraries(safety_bench safety_dataset safety_core)
 
-install(TARGETS make_dataset safety_bench safety_core safety_dataset
+install(TARGETS make_dataset safety_bench safety_core safety_dataset safety_eval
+  person_eval person_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -83,9 +101,16 @@ if(CATKIN_ENABLE_TESTING)
     test/test_preprocess.cpp
     test/test_classifier.cpp
     test/test_person_locator.cpp
+    test/test_box_geometry.cpp
   )
   target_link_libraries(test_safety_core safety_core GTest::gtest_main)
   target_compile_definitions(test_safety_core PRIVATE MODEL_DIR="${_pkg_real}/models"
+    FIXTURES="${_pkg_real}/test/fixtures")
+  # Real photos through the SSD and HOG backends: needs scripts/install_deps.sh's model
+  # and the Debian packages with the images.
+  catkin_add_gtest(test_box_locators test/test_box_locators.cpp)
+  target_link_libraries(test_box_locators safety_eval GTest::gtest_main)
+  target_compile_definitions(test_box_locators PRIVATE MODEL_DIR="${_pkg_real}/models"
     FIXTURES="${_pkg_real}/test/fixtures")
   catkin_add_gtest(test_safety_dataset test/test_dataset.cpp test/test_model_accuracy.cpp)
   target_link_libraries(test_safety_dataset safety_dataset safety_core GTest::gtest_main)

@@ -24,6 +24,9 @@ struct FrameView {
 // Why a frame cannot be classified (wrong size or encoding, no valid depth at all), or
 // nothing when it can.
 std::optional<std::string> frameProblem(const FrameView& f, const ModelInfo& m);
+// The same checks for a backend that takes frames of any size (the box detectors): only
+// the encodings, the data's extent and some valid depth.
+std::optional<std::string> frameProblem(const FrameView& f);
 
 // NCHW float blob 1 x 4 x H x W. The frame must have passed frameProblem().
 cv::Mat makeBlob(const FrameView& f, const ModelInfo& m);

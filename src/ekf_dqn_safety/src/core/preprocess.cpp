@@ -4,12 +4,17 @@
 
 namespace ekf_dqn_safety {
 
-std::optional<std::string> frameProblem(const FrameView& f, const ModelInfo& m) {
+namespace {
+
+std::optional<std::string> encodingProblem(const FrameView& f) {
   if (f.rgb_encoding != "rgb8") return "rgb encoding " + f.rgb_encoding + " (want rgb8)";
   if (f.depth_encoding != "32FC1") return "depth encoding " + f.depth_encoding + " (want 32FC1)";
-  if (f.width != m.width || f.height != m.height)
-    return "frame " + std::to_string(f.width) + "x" + std::to_string(f.height) +
-           " (the model takes " + std::to_string(m.width) + "x" + std::to_string(m.height) + ")";
+  return std::nullopt;
+}
+
+std::optional<std::string> dataProblem(const FrameView& f) {
+  if (f.width <= 0 || f.height <= 0)
+    return "frame " + std::to_string(f.width) + "x" + std::to_string(f.height) + " is empty";
   if (!f.rgb || !f.depth || f.rgb_step < static_cast<std::size_t>(3 * f.width) ||
       f.depth_step < sizeof(float) * f.width)
     return std::string("image data shorter than its size says");
@@ -20,6 +25,21 @@ std::optional<std::string> frameProblem(const FrameView& f, const ModelInfo& m) 
       if (std::isfinite(row[u])) return std::nullopt;
   }
   return std::string("no valid depth pixel");
+}
+
+}  // namespace
+
+std::optional<std::string> frameProblem(const FrameView& f, const ModelInfo& m) {
+  if (auto p = encodingProblem(f)) return p;
+  if (f.width != m.width || f.height != m.height)
+    return "frame " + std::to_string(f.width) + "x" + std::to_string(f.height) +
+           " (the model takes " + std::to_string(m.width) + "x" + std::to_string(m.height) + ")";
+  return dataProblem(f);
+}
+
+std::optional<std::string> frameProblem(const FrameView& f) {
+  if (auto p = encodingProblem(f)) return p;
+  return dataProblem(f);
 }
 
 cv::Mat makeBlob(const FrameView& f, const ModelInfo& m) {

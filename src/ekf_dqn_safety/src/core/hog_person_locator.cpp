@@ -1,0 +1,45 @@
+#include "ekf_dqn_safety/hog_person_locator.h"
+
+#include <algorithm>
+
+#include <opencv2/imgproc.hpp>
+
+namespace ekf_dqn_safety {
+
+HogPersonLocator::HogPersonLocator(HogConfig config, CameraGeometry camera)
+    : BoxPersonLocator(camera), config_(config) {
+  hog_.setSVMDetector(cv::HOGDescriptor::getDefaultPeopleDetector());
+}
+
+std::vector<PersonBox> HogPersonLocator::detect(const cv::Mat& bgr) {
+  cv::Mat img = bgr;
+  double to_frame = 1.0;
+  if (config_.scan_width > 0 && config_.scan_width != bgr.cols) {
+    to_frame = static_cast<double>(bgr.cols) / config_.scan_width;
+    cv::resize(bgr, img, cv::Size(config_.scan_width, cvRound(bgr.rows / to_frame)), 0, 0,
+               cv::INTER_AREA);
+  }
+  std::vector<cv::Rect> found;
+  std::vector<double> margins;
+  hog_.detectMultiScale(img, found, margins, config_.hit_threshold,
+                        cv::Size(config_.stride, config_.stride), cv::Size(0, 0), config_.scale);
+  const cv::Rect2d frame(0, 0, bgr.cols, bgr.rows);
+  std::vector<PersonBox> boxes;
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    const double m = std::max(0.0, margins[i]);
+    const double score = m / (m + config_.score_margin);
+    if (score < config_.score_threshold) continue;
+    const cv::Rect2d box(found[i].x * to_frame, found[i].y * to_frame, found[i].width * to_frame,
+                         found[i].height * to_frame);
+    const cv::Rect2d clipped = box & frame;
+    if (clipped.area() > 0) boxes.push_back({clipped, score});
+  }
+  return boxes;
+}
+
+std::string HogPersonLocator::name() const {
+  return "hog:default_people@" +
+         (config_.scan_width > 0 ? std::to_string(config_.scan_width) : std::string("full"));
+}
+
+}  // namespace ekf_dqn_safety
