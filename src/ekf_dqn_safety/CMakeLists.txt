@@ -101,14 +101,13 @@ if(CATKIN_ENABLE_TESTING)
     test/test_preprocess.cpp
     test/test_classifier.cpp
     test/test_person_locator.cpp
-    test/test_box_geometry.cpp
   )
   target_link_libraries(test_safety_core safety_core GTest::gtest_main)
   target_compile_definitions(test_safety_core PRIVATE MODEL_DIR="${_pkg_real}/models"
     FIXTURES="${_pkg_real}/test/fixtures")
   # Real photos through the SSD and HOG backends: needs scripts/install_deps.sh's model
   # and the Debian packages with the images.
-  catkin_add_gtest(test_box_locators test/test_box_locators.cpp)
+  catkin_add_gtest(test_box_locators test/test_box_geometry.cpp test/test_box_locators.cpp)
   target_link_libraries(test_box_locators safety_eval GTest::gtest_main)
   target_compile_definitions(test_box_locators PRIVATE MODEL_DIR="${_pkg_real}/models"
     FIXTURES="${_pkg_real}/test/fixtures")

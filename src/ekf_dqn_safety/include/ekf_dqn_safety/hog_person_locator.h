@@ -19,6 +19,10 @@ struct HogConfig {
   // maps them to [0, 1) for PersonPoint::confidence.
   double score_margin = 1.0;
   double score_threshold = 0.0;  // on that score
+  // The detection window holds a margin around the person (its training windows centre a
+  // person about 96 px tall in 64 x 128), so the box is shrunk by these fractions of its
+  // width and height on each side to hug the person, as an annotation does.
+  double inset_x = 0.2, inset_y = 0.1;
 };
 
 class HogPersonLocator : public BoxPersonLocator {

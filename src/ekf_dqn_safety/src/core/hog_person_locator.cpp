@@ -29,8 +29,10 @@ std::vector<PersonBox> HogPersonLocator::detect(const cv::Mat& bgr) {
     const double m = std::max(0.0, margins[i]);
     const double score = m / (m + config_.score_margin);
     if (score < config_.score_threshold) continue;
-    const cv::Rect2d box(found[i].x * to_frame, found[i].y * to_frame, found[i].width * to_frame,
-                         found[i].height * to_frame);
+    const double w = found[i].width * to_frame, h = found[i].height * to_frame;
+    const cv::Rect2d box(found[i].x * to_frame + config_.inset_x * w,
+                         found[i].y * to_frame + config_.inset_y * h,
+                         (1.0 - 2.0 * config_.inset_x) * w, (1.0 - 2.0 * config_.inset_y) * h);
     const cv::Rect2d clipped = box & frame;
     if (clipped.area() > 0) boxes.push_back({clipped, score});
   }

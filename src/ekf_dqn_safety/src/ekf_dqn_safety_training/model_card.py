@@ -60,6 +60,21 @@ layout) before trusting it on a robot, and keep the node's fail-safe braking eit
 """
 
 
+# The card's other sections (e.g. the real-camera detectors' results that person_eval writes)
+# begin with this marker; retraining the classifier keeps them.
+KEPT_SECTIONS_MARKER = '<!-- sections below are not written by train_classifier.py -->'
+
+
+def kept_sections(path):
+    try:
+        with open(path) as f:
+            old = f.read()
+    except FileNotFoundError:
+        return ''
+    i = old.find(KEPT_SECTIONS_MARKER)
+    return '' if i < 0 else '\n' + old[i:]
+
+
 def write(path, info, size_bytes):
     held = []
     for name, s in info['held_out'].items():
@@ -89,5 +104,6 @@ def write(path, info, size_bytes):
         kept=info['kept_epoch'], epochs=info['config']['epochs'], held_out='\n'.join(held),
         seed=info['config']['seed'], lr=info['config']['lr'], batch=info['config']['batch'],
         minutes=info['training_seconds'] / 60.0)
+    text += kept_sections(path)
     with open(path, 'w') as f:
         f.write(text)

@@ -1,9 +1,13 @@
-// Precision and recall of the box detectors on the hand-annotated frames, as the Markdown
-// section of models/MODEL_CARD.md ("Real-camera person detectors").
-//   person_eval FIXTURE_YAML MODEL_DIR [ssd input sizes, default 300 224 160]
+// Precision and recall of the box detectors on the hand-annotated frames, as a Markdown
+// table; with --card it rewrites that part of models/MODEL_CARD.md (everything after the
+// marker that train_classifier.py leaves alone).
+//   person_eval FIXTURE_YAML MODEL_DIR [--card MODEL_CARD.md] [ssd input sizes: 300 224 160]
+#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,15 +44,46 @@ Counts evaluate(BoxPersonLocator& loc, const std::vector<AnnotatedFrame>& frames
 
 double ratio(int a, int b) { return b > 0 ? static_cast<double>(a) / b : 0.0; }
 
+// Must match model_card.KEPT_SECTIONS_MARKER (src/ekf_dqn_safety_training/model_card.py).
+const char* const kMarker = "<!-- sections below are not written by train_classifier.py -->";
+
+void appendf(std::string& out, const char* fmt, ...) {
+  char buf[1024];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, args);
+  va_end(args);
+  out += buf;
+}
+
+void writeCard(const std::string& path, const std::string& section) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("model card " + path + " cannot be read");
+  std::stringstream old;
+  old << in.rdbuf();
+  std::string text = old.str();
+  const std::size_t at = text.find(kMarker);
+  if (at != std::string::npos) text.erase(at);
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  std::ofstream(path) << text << "\n\n" << kMarker << "\n" << section;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: person_eval FIXTURE_YAML MODEL_DIR [ssd input sizes]\n");
+    std::fprintf(stderr,
+                 "usage: person_eval FIXTURE_YAML MODEL_DIR [--card MODEL_CARD.md] [sizes]\n");
     return 2;
   }
+  std::string card;
   std::vector<int> sizes;
-  for (int i = 3; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+  for (int i = 3; i < argc; ++i) {
+    if (std::string(argv[i]) == "--card" && i + 1 < argc)
+      card = argv[++i];
+    else
+      sizes.push_back(std::atoi(argv[i]));
+  }
   if (sizes.empty()) sizes = {300, 224, 160};
   try {
     const std::vector<AnnotatedFrame> frames = loadAnnotatedFrames(argv[1]);
@@ -66,20 +101,32 @@ int main(int argc, char** argv) {
       backends.push_back(std::make_unique<SsdPersonLocator>(c, g));
     }
     backends.push_back(std::make_unique<HogPersonLocator>(HogConfig{}, g));
-    std::printf(
-        "%zu frames (%d without anyone), %d annotated people; a detection counts when "
-        "its IoU with an unmatched annotated box is >= 0.5 (greedy by score). SSD "
-        "score threshold %.2f, HOG's default SVM threshold 0.\n\n",
-        frames.size(), empty, people, SsdConfig{}.score_threshold);
-    std::printf(
-        "| backend | TP | FP | FN | precision | recall | recall, people >= 15 %% of "
-        "frame height |\n|---|---|---|---|---|---|---|\n");
+    std::string out;
+    appendf(out,
+            "## Real-camera person detectors: SSD and HOG on annotated photos\n\n"
+            "Written by `catkin_ws/devel/lib/ekf_dqn_safety/person_eval "
+            "src/ekf_dqn_safety/test/fixtures/people_frames.yaml src/ekf_dqn_safety/models "
+            "--card src/ekf_dqn_safety/models/MODEL_CARD.md` (repository root, after `make "
+            "build`). "
+            "%zu frames from Debian's opencv-doc and darknet packages (%d without anyone), "
+            "%d people boxed by hand. A detection counts when its IoU with a still unmatched "
+            "annotated box is >= 0.5 (greedy by score); every other detection is a false "
+            "positive. SSD score threshold %.2f; HOG: OpenCV's default people detector, SVM "
+            "threshold 0, full resolution, windows shrunk by %.0f %% / %.0f %% of their width / "
+            "height per side.\n\n",
+            frames.size(), empty, people, SsdConfig{}.score_threshold, 100 * HogConfig{}.inset_x,
+            100 * HogConfig{}.inset_y);
+    out +=
+        "| backend | TP | FP | FN | precision | recall | recall, people >= 15 % of frame "
+        "height |\n|---|---|---|---|---|---|---|\n";
     for (auto& b : backends) {
       const Counts c = evaluate(*b, frames);
-      std::printf("| %s | %d | %d | %d | %.2f | %.2f | %.2f (%d of %d) |\n", b->name().c_str(),
-                  c.tp, c.fp, c.fn, ratio(c.tp, c.tp + c.fp), ratio(c.tp, c.tp + c.fn),
-                  ratio(c.tall_found, c.tall), c.tall_found, c.tall);
+      appendf(out, "| %s | %d | %d | %d | %.2f | %.2f | %.2f (%d of %d) |\n", b->name().c_str(),
+              c.tp, c.fp, c.fn, ratio(c.tp, c.tp + c.fp), ratio(c.tp, c.tp + c.fn),
+              ratio(c.tall_found, c.tall), c.tall_found, c.tall);
     }
+    std::fputs(out.c_str(), stdout);
+    if (!card.empty()) writeCard(card, out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "person_eval: %s\n", e.what());
     return 1;
