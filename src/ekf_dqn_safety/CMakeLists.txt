@@ -65,8 +65,8 @@ target_link_libraries(make_dataset safety_dataset)
 add_executable(safety_bench bench/safety_bench.cpp)
 target_link_libraries(safety_bench safety_dataset safety_core)
 
-install(TARGETS make_dataset safety_bench safety_core safety_dataset safety_eval
-  person_eval person_bench
+install(TARGETS make_dataset person_bench person_eval safety_bench safety_core safety_dataset
+  safety_eval
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
