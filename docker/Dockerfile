@@ -7,8 +7,9 @@ ENV DEBIAN_FRONTEND=noninteractive \
     PATH=/usr/bin:/usr/sbin:/bin:/sbin:/usr/local/bin
 
 WORKDIR /ekf-dqn
-# Dependencies first, so the layer survives source edits.
-COPY scripts/install_deps.sh scripts/install_deps.sh
+# Dependencies first, so the layer survives source edits (the Debian packages and the SSD
+# person detector's weights, which fetch_ssd_model.sh puts under src/ekf_dqn_safety/models/).
+COPY scripts/install_deps.sh scripts/fetch_ssd_model.sh scripts/
 RUN scripts/install_deps.sh && rm -rf /var/lib/apt/lists/*
 
 COPY . .
