@@ -49,6 +49,7 @@ target_link_libraries(safety_dataset PUBLIC safety_core ${catkin_LIBRARIES} yaml
 # ROS-free evaluation of the box detectors on hand-annotated photos (test fixtures).
 add_library(safety_eval
   src/eval/annotated_frames.cpp
+  src/eval/card_section.cpp
   src/eval/detection_metrics.cpp
 )
 target_include_directories(safety_eval PUBLIC include)

@@ -102,3 +102,17 @@ def test_config_checks_name_the_problem():
     with pytest.raises(pipeline.PipelineError, match='datasets/val'):
         pipeline.check_config(dict(good, datasets={'train': {'frames': 1, 'seed': 1},
                                                    'val': {'frames': 1}}))
+
+
+def test_model_card_keeps_the_sections_it_does_not_write(tmp_path):
+    from ekf_dqn_safety_training import model_card
+    card = tmp_path / 'MODEL_CARD.md'
+    assert model_card.kept_sections(str(card)) == ''
+    card.write_text('# old card\n\n%s\n## Real-camera detectors\n| a | b |\n'
+                    % model_card.KEPT_SECTIONS_MARKER)
+    kept = model_card.kept_sections(str(card))
+    assert kept.startswith('\n' + model_card.KEPT_SECTIONS_MARKER)
+    assert '## Real-camera detectors\n| a | b |\n' in kept
+    assert 'old card' not in kept
+    card.write_text('# a card without the marker\n')
+    assert model_card.kept_sections(str(card)) == ''

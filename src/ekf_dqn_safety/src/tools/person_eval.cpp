@@ -1,17 +1,14 @@
 // Precision and recall of the box detectors on the hand-annotated frames, as a Markdown
-// table; with --card it rewrites that part of models/MODEL_CARD.md (everything after the
-// marker that train_classifier.py leaves alone).
+// table; with --card also into its block of models/MODEL_CARD.md.
 //   person_eval FIXTURE_YAML MODEL_DIR [--card MODEL_CARD.md] [ssd input sizes: 300 224 160]
-#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "ekf_dqn_safety/annotated_frames.h"
+#include "ekf_dqn_safety/card_section.h"
 #include "ekf_dqn_safety/detection_metrics.h"
 #include "ekf_dqn_safety/hog_person_locator.h"
 #include "ekf_dqn_safety/ssd_person_locator.h"
@@ -43,30 +40,6 @@ Counts evaluate(BoxPersonLocator& loc, const std::vector<AnnotatedFrame>& frames
 }
 
 double ratio(int a, int b) { return b > 0 ? static_cast<double>(a) / b : 0.0; }
-
-// Must match model_card.KEPT_SECTIONS_MARKER (src/ekf_dqn_safety_training/model_card.py).
-const char* const kMarker = "<!-- sections below are not written by train_classifier.py -->";
-
-void appendf(std::string& out, const char* fmt, ...) {
-  char buf[1024];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  out += buf;
-}
-
-void writeCard(const std::string& path, const std::string& section) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("model card " + path + " cannot be read");
-  std::stringstream old;
-  old << in.rdbuf();
-  std::string text = old.str();
-  const std::size_t at = text.find(kMarker);
-  if (at != std::string::npos) text.erase(at);
-  while (!text.empty() && text.back() == '\n') text.pop_back();
-  std::ofstream(path) << text << "\n\n" << kMarker << "\n" << section;
-}
 
 }  // namespace
 
@@ -101,6 +74,9 @@ int main(int argc, char** argv) {
       backends.push_back(std::make_unique<SsdPersonLocator>(c, g));
     }
     backends.push_back(std::make_unique<HogPersonLocator>(HogConfig{}, g));
+    HogConfig small;  // the cheaper scan person_bench times too
+    small.scan_width = 320;
+    backends.push_back(std::make_unique<HogPersonLocator>(small, g));
     std::string out;
     appendf(out,
             "## Real-camera person detectors: SSD and HOG on annotated photos\n\n"
@@ -112,8 +88,11 @@ int main(int argc, char** argv) {
             "%d people boxed by hand. A detection counts when its IoU with a still unmatched "
             "annotated box is >= 0.5 (greedy by score); every other detection is a false "
             "positive. SSD score threshold %.2f; HOG: OpenCV's default people detector, SVM "
-            "threshold 0, full resolution, windows shrunk by %.0f %% / %.0f %% of their width / "
-            "height per side.\n\n",
+            "threshold 0, at full resolution and scaled to 320 px wide, windows shrunk by %.0f %% "
+            "/ %.0f %% of their width / "
+            "height per side. The SSD threshold and the HOG insets were chosen looking at these "
+            "same frames and there is no held-out set: read the figures as a sanity check on "
+            "very few people, not as an accuracy estimate. The model: `ssdlite_person.md`.\n\n",
             frames.size(), empty, people, SsdConfig{}.score_threshold, 100 * HogConfig{}.inset_x,
             100 * HogConfig{}.inset_y);
     out +=
@@ -126,7 +105,7 @@ int main(int argc, char** argv) {
               ratio(c.tall_found, c.tall), c.tall_found, c.tall);
     }
     std::fputs(out.c_str(), stdout);
-    if (!card.empty()) writeCard(card, out);
+    if (!card.empty()) writeCardSection(card, "person_eval", out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "person_eval: %s\n", e.what());
     return 1;
