@@ -6,6 +6,8 @@
 //                [ssd sizes, default 300 224 160 128]
 #include <opencv2/core/utility.hpp>
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -25,23 +27,34 @@ using namespace ekf_dqn_safety;
 
 namespace {
 
+// CPU time of the whole process (all of OpenCV's threads), ms. On cores shared with other
+// jobs the wall-clock time also counts the waits for a core; this does not.
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
 void row(std::string& out, BoxPersonLocator& loc, const std::vector<AnnotatedFrame>& frames,
          int passes, int threads) {
-  std::vector<double> ms;
+  std::vector<double> ms, cpu_ms;
   for (const AnnotatedFrame& f : frames) (void)loc.locate(frameView(f));  // warm-up
   for (int pass = 0; pass < passes; ++pass)
     for (const AnnotatedFrame& f : frames) {
       const FrameView v = frameView(f);
       const auto t0 = std::chrono::steady_clock::now();
+      const double c0 = processCpuMs();
       volatile std::size_t n = loc.locate(v).size();
       (void)n;
+      cpu_ms.push_back(processCpuMs() - c0);
       ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
   std::sort(ms.begin(), ms.end());
   const std::size_t from = out.size();
-  appendf(out, "| %s | %d | %.1f | %.1f | %zu |\n", loc.name().c_str(), threads, ms[ms.size() / 2],
-          ms[ms.size() * 95 / 100], ms.size());
+  std::sort(cpu_ms.begin(), cpu_ms.end());
+  appendf(out, "| %s | %d | %.1f | %.1f | %.1f | %zu |\n", loc.name().c_str(), threads,
+          ms[ms.size() / 2], ms[ms.size() * 95 / 100], cpu_ms[cpu_ms.size() / 2], ms.size());
   std::fputs(out.c_str() + from, stdout);
   std::fflush(stdout);
 }
@@ -78,9 +91,12 @@ int main(int argc, char** argv) {
             "`locate()` (RGB to BGR copy, detection, box-to-point) on the %zu fixture frames "
             "(280 x 286 to 868 x 600 px), %d passes after a warm-up pass, on %u cores whose "
             "1-minute load average was %s when it started (other builds and training share "
-            "them).\n\n",
+            "them). CPU ms is the process's CPU time per frame, summed over its threads: what the "
+            "frame costs without the waits for a shared core.\n\n",
             passes, frames.size(), passes, std::thread::hardware_concurrency(), load.c_str());
-    out += "| backend | threads | median ms | p95 ms | frames |\n|---|---|---|---|---|\n";
+    out +=
+        "| backend | threads | median ms | p95 ms | median CPU ms | frames |\n"
+        "|---|---|---|---|---|---|\n";
     std::fputs(out.c_str(), stdout);
     for (int threads : {1, 2}) {
       cv::setNumThreads(threads);

@@ -15,7 +15,8 @@ struct SsdConfig {
   std::string graph_path;       // frozen graph (.pb), fetched by scripts/install_deps.sh
   std::string text_graph_path;  // OpenCV's text graph of it (.pbtxt), committed
   // The network's input; the frame is resized to it whatever its size. The graph was
-  // trained at 300x300; smaller is faster and misses small (far) people first.
+  // trained at 300x300; smaller is faster, misses small (far) people first and adds a
+  // spurious frame-sized box (models/ssdlite_person.md), so keep 300x300.
   int input_width = 300, input_height = 300;
   // Chosen on the annotated fixture frames (no held-out set: see models/MODEL_CARD.md):
   // their tall people score >= 0.40 at 300x300, their person-free frames <= 0.24.
