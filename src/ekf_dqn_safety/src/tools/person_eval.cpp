@@ -1,6 +1,6 @@
 // Precision and recall of the box detectors on the hand-annotated frames, as a Markdown
 // table; with --card also into its block of models/MODEL_CARD.md.
-//   person_eval FIXTURE_YAML MODEL_DIR [--card MODEL_CARD.md] [ssd input sizes: 300 224 160]
+//   person_eval FIXTURE_YAML MODEL_DIR [--card MODEL_CARD.md] [ssd input sizes: 300 224 160 128]
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     else
       sizes.push_back(std::atoi(argv[i]));
   }
-  if (sizes.empty()) sizes = {300, 224, 160};
+  if (sizes.empty()) sizes = {300, 224, 160, 128};
   try {
     const std::vector<AnnotatedFrame> frames = loadAnnotatedFrames(argv[1]);
     int people = 0, empty = 0;
