@@ -91,6 +91,7 @@ def test_each_card_writer_keeps_the_other_part(tmp_path):
     card = tmp_path / 'MODEL_CARD.md'
     card.write_text('# Model card: person_near\nnear text\n\n' + model_card.COLUMNS_MARKER +
                     '\ncolumns text\n')
-    near, columns = model_card._split(str(card))
+    near, columns, kept = model_card._parts(str(card))
+    assert kept == ''
     assert near.startswith('# Model card: person_near') and 'columns' not in near
     assert columns.strip().startswith(model_card.COLUMNS_MARKER) and 'columns text' in columns

@@ -1,6 +1,11 @@
-"""MODEL_CARD.md of the committed models, written from the training runs' numbers: the
-person_near classifier first, then, after COLUMNS_MARKER, the person_columns locator model.
-Each writer keeps the other's part."""
+"""MODEL_CARD.md of the committed models, written from the training runs' numbers. The card
+has three parts, in this order:
+- the person_near classifier (train_classifier.py, write()),
+- from COLUMNS_MARKER on, the person_columns locator model (train_locator.py,
+  write_columns()),
+- from KEPT_SECTIONS_MARKER on, blocks the C++ tools write themselves (person_eval and
+  person_bench --card, card_section.cpp), which append after the end of the card.
+Each writer replaces only its own part and keeps the others."""
 import os
 
 from . import column_metrics, metrics
@@ -66,6 +71,42 @@ layout) before trusting it on a robot, and keep the node's fail-safe braking eit
 """
 
 
+# The card's last sections (the real-camera detectors' results that person_eval and
+# person_bench write) begin with this marker; retraining either model keeps them. It must
+# match kKeptSectionsMarker in card_section.h.
+KEPT_SECTIONS_MARKER = '<!-- sections below are not written by train_classifier.py -->'
+
+
+def _parts(path):
+    """(person_near, person_columns, kept sections) of an existing card; each part that is
+    not there is ''. The person_columns part starts with COLUMNS_MARKER, the kept one with
+    KEPT_SECTIONS_MARKER."""
+    if not os.path.isfile(path):
+        return '', '', ''
+    with open(path) as f:
+        text = f.read()
+    kept = text.find(KEPT_SECTIONS_MARKER)
+    if kept < 0:
+        kept = len(text)
+    columns = text.find(COLUMNS_MARKER, 0, kept)
+    if columns < 0:
+        columns = kept
+    return text[:columns], text[columns:kept], text[kept:]
+
+
+def _write_parts(path, *parts):
+    """Writes the non-empty parts, one blank line between them."""
+    text = '\n\n'.join(p.strip('\n') for p in parts if p.strip())
+    with open(path, 'w') as f:
+        f.write(text + '\n')
+
+
+def kept_sections(path):
+    """The kept sections of an existing card (from KEPT_SECTIONS_MARKER on), or ''."""
+    _, _, kept = _parts(path)
+    return '\n' + kept if kept else ''
+
+
 def write(path, info, size_bytes):
     held = []
     for name, s in info['held_out'].items():
@@ -95,19 +136,8 @@ def write(path, info, size_bytes):
         kept=info['kept_epoch'], epochs=info['config']['epochs'], held_out='\n'.join(held),
         seed=info['config']['seed'], lr=info['config']['lr'], batch=info['config']['batch'],
         minutes=info['training_seconds'] / 60.0)
-    _, columns = _split(path)
-    with open(path, 'w') as f:
-        f.write(text + columns)
-
-
-def _split(path):
-    """(person_near part, person_columns part with its marker) of an existing card."""
-    if not os.path.isfile(path):
-        return '', ''
-    with open(path) as f:
-        text = f.read()
-    at = text.find(COLUMNS_MARKER)
-    return (text, '') if at < 0 else (text[:at], '\n' + text[at:])
+    _, columns, kept = _parts(path)
+    _write_parts(path, text, columns, kept)
 
 
 COLUMNS_TEMPLATE = """{marker}
@@ -198,6 +228,5 @@ def write_columns(path, info, size_bytes):
         minutes=info['training_seconds'] / 60.0, held_out='\n'.join(held),
         schedule=info['config']['schedule_epochs'], lr=info['config']['lr'],
         batch=info['config']['batch'], seed=info['config']['seed'])
-    near, _ = _split(path)
-    with open(path, 'w') as f:
-        f.write(near.rstrip('\n') + '\n\n' + text)
+    near, _, kept = _parts(path)
+    _write_parts(path, near, text, kept)
