@@ -126,7 +126,11 @@ std::vector<PersonPoint> sonarPoints(const sensor_msgs::PointCloud2& m, double r
     if (f.name == "range") orange = static_cast<int>(f.offset);
   }
   const size_t n = static_cast<size_t>(m.width) * m.height;
-  if (ox < 0 || oy < 0 || m.is_bigendian || m.data.size() < n * m.point_step || m.point_step < 12) {
+  const auto inside = [&](int offset) {
+    return offset >= 0 && static_cast<size_t>(offset) + 4 <= m.point_step;
+  };
+  if (!inside(ox) || !inside(oy) || (orange >= 0 && !inside(orange)) || m.is_bigendian ||
+      m.data.size() < n * m.point_step) {
     *problem = "sonar cloud without float32 x, y or shorter than its size says";
     return out;
   }
@@ -308,8 +312,14 @@ void SafetyRos::releaseReady() {
   }
 }
 
-void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& health) {
+void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& given) {
   const double stamp = cmd.header.stamp.toSec();
+  Decision health = given;
+  if (!std::isfinite(cmd.twist.linear.x) || !std::isfinite(cmd.twist.angular.z)) {
+    // Nothing non-finite may reach the base or the dead reckoning the tracks stand on.
+    ROS_WARN_THROTTLE(5.0, "%s: a command with NaN or Inf: stopping", name());
+    health = {true, "command not finite"};
+  }
   if (last_decision_ >= 0.0 && stamp > last_decision_) {
     const double period = std::min(stamp - last_decision_, 1.0);
     pose_ = integrate(pose_, last_out_, period);
