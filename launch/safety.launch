@@ -3,7 +3,11 @@
        enabled:=false makes it a pass-through (ablations). -->
   <arg name="enabled" default="true"/>
   <arg name="lockstep" default="true" doc="wait for each tick's manifest and frame"/>
-  <arg name="model" default="$(find ekf_dqn_safety)/models/person_near.yaml"/>
+  <arg name="locator" default="" doc="near | columns | ssd | hog; empty: config/safety/safety_node.yaml's"/>
+  <arg name="model" default="$(find ekf_dqn_safety)/models/person_near.yaml"
+       doc="near / columns: the model's .yaml"/>
+  <arg name="ssd_dir" default="$(find ekf_dqn_safety)/models"
+       doc="ssd: the folder of ssdlite_person.pbtxt and ssdlite_person/ (scripts/fetch_ssd_model.sh)"/>
   <arg name="config_dir" default="$(dirname)/../config"/>
   <arg name="clear_frames" default="" doc="overrides config/safety/safety_node.yaml"/>
   <arg name="output" default="log"/>
@@ -14,6 +18,9 @@
     <param name="enabled" value="$(arg enabled)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="model" value="$(arg model)"/>
+    <param if="$(eval arg('locator') != '')" name="locator" value="$(arg locator)"/>
+    <param name="ssd/graph" value="$(arg ssd_dir)/ssdlite_person/frozen_inference_graph.pb"/>
+    <param name="ssd/text_graph" value="$(arg ssd_dir)/ssdlite_person.pbtxt"/>
     <param if="$(eval arg('clear_frames') != '')" name="clear_frames"
            value="$(arg clear_frames)" type="int"/>
   </node>

@@ -33,7 +33,11 @@ section "safety classifier and column locator, cv::dnn per frame (target <= 5 ms
 "$lib/ekf_dqn_safety/safety_bench" src/ekf_dqn_safety/models/person_near.yaml config/sensors.yaml \
   300 src/ekf_dqn_safety/models/person_columns.yaml || status=1
 
-section "safety node latency, frame + command to gated command (target <= 10 ms), stack ticks/s"
+section "real-camera person detectors, whole locate() per frame on the annotated photos (target <= 5 ms median each)"
+"$lib/ekf_dqn_safety/person_bench" src/ekf_dqn_safety/test/fixtures/people_frames.yaml \
+  src/ekf_dqn_safety/models 3 300 160 || status=1
+
+section "safety node latency, frame + command to gated command (target <= 10 ms), stack ticks/s, per backend"
 /usr/bin/python3 src/ekf_dqn_safety/bench/node_latency.py || status=1
 
 section "learner step without ROS (act + observe, one batch-64 update)"

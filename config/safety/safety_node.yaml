@@ -1,6 +1,13 @@
 # safety_node (src/ekf_dqn_safety/README.md documents every key and why each default).
-locator: near         # perception backend: near (the person_near classifier as a locator)
+locator: near         # perception backend: near | columns (simulated people) | ssd | hog (real cameras)
 threshold: 0.5        # near: a person is seen when p(person near) >= threshold
+ssd:                  # the COCO person detector (graph paths: launch/safety.launch)
+  input_size: 300     # px, square: the size it was trained at; smaller misses far people
+  score_threshold: 0.3  # chosen on the annotated photos (models/MODEL_CARD.md)
+hog:                  # OpenCV's HOG people detector, the baseline
+  scan_width: 0       # px the image is scaled to before the scan; 0: as it comes
+  hit_threshold: 0.0  # SVM margin a window needs
+  score_threshold: 0.0  # on margin / (margin + 1)
 clear_frames: 2       # fail-safe: good frames in a row before a bad or missing one is forgotten
 camera_timeout: 1.0   # s (ROS time) from the last good frame to a command: brake after it
 frame_wait: 2.0       # lockstep: wall s a command waits for its tick's frame and scan, then brakes

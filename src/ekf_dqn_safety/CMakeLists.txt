@@ -33,9 +33,11 @@ add_library(safety_core
   src/core/hog_person_locator.cpp
   src/core/model_info.cpp
   src/core/near_locator.cpp
+  src/core/perception.cpp
   src/core/person_locator.cpp
   src/core/person_tracker.cpp
   src/core/preprocess.cpp
+  src/core/sonar_points.cpp
   src/core/ssd_person_locator.cpp
   src/core/ssm.cpp
 )
@@ -113,6 +115,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_column_locator.cpp
     test/test_person_tracker.cpp
     test/test_ssm.cpp
+    test/test_sonar_points.cpp
   )
   target_link_libraries(test_safety_core safety_core GTest::gtest_main)
   target_compile_definitions(test_safety_core PRIVATE MODEL_DIR="${_pkg_real}/models"
@@ -120,7 +123,7 @@ if(CATKIN_ENABLE_TESTING)
   # Real photos through the SSD and HOG backends: needs scripts/install_deps.sh's model
   # and the Debian packages with the images.
   catkin_add_gtest(test_box_locators test/test_box_geometry.cpp test/test_box_locators.cpp
-    test/test_card_section.cpp)
+    test/test_card_section.cpp test/test_perception.cpp)
   target_link_libraries(test_box_locators safety_eval GTest::gtest_main)
   target_compile_definitions(test_box_locators PRIVATE MODEL_DIR="${_pkg_real}/models"
     FIXTURES="${_pkg_real}/test/fixtures")

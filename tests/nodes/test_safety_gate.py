@@ -6,7 +6,8 @@ nav/cmd_vel stamped t_k, driving forward; the safety node answers on cmd_vel wit
 stamp. ~expect says what the world holds:
   brake        a person 0.8 m ahead: stopped within one tick (a person that near may step
                into the robot's path faster than it can brake), never touching them;
-  pass         a person 4 m ahead walking away: every command goes through unchanged;
+  pass         a person 4 m ahead walking away: every command goes through unchanged, every
+               frame through the backend ~locator names (a prefix of safety/status's);
   camera_stop  a person 4 m ahead, but the frames reach the safety node through this client,
                which stops relaying them after ~relay_ticks ticks: the next commands are zero;
   side         a walker coming from the left outside the camera's view: the sonar's track of
@@ -58,6 +59,7 @@ class SafetyGate(unittest.TestCase):
         rospy.init_node('safety_gate_client')
         cls.expect = rospy.get_param('~expect')
         cls.relay_ticks = rospy.get_param('~relay_ticks', 3)
+        cls.locator = rospy.get_param('~locator', 'near:')  # safety/status's locator prefix
         cls.status, cls.cmd, cls.safety = Stamped(), Stamped(), Stamped()
         # Frames stamped from here on are not relayed (set once the episode's tick 0 is known;
         # until then everything is, including the tick the simulator sends before any reset,
@@ -140,6 +142,10 @@ class SafetyGate(unittest.TestCase):
         elif self.expect == 'pass':
             self.assertEqual(speeds, [SPEED] * TICKS, reasons)
             self.assertLess(self.safety.by_stamp[self.stamps[0]].p_person_near, 0.5)
+            last = self.safety.by_stamp[self.stamps[-1]]
+            # Every tick's frame went through the backend asked for, not around it.
+            self.assertTrue(last.locator.startswith(self.locator), last.locator)
+            self.assertGreaterEqual(last.frames_classified, TICKS)
         else:
             n = self.relay_ticks
             self.assertEqual(speeds[:n], [SPEED] * n, reasons)

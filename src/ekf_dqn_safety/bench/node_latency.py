@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Safety node latency and the lockstep stack's tick rate with and without it.
 
-Starts the simulator (lockstep, track_people.yaml) with and without safety_node on a
-private master port and plays the learner: for every tick it answers the manifest with a
-command. Prints a table: ticks/s of each graph, and per tick the wall time from the moment
-the safety node could act (its frame pair and our command both delivered) to the gated
-command's arrival.
+Starts the simulator (lockstep, track_people.yaml) without safety_node and with it, once per
+perception backend (--locators), on private master ports, and plays the learner: for every
+tick it answers the manifest with a command. Prints a table: ticks/s of each graph, and per
+tick the wall time from the moment the safety node could act (its frame pair and our command
+both delivered) to the gated command's arrival.
 """
 import argparse
 import os
@@ -17,20 +17,31 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)),
                                     '..'))
 
 
-def run_graph(port, safety, ticks):
+MODELS = os.path.join(ROOT, 'src', 'ekf_dqn_safety', 'models')
+# The model each network backend reads; the box detectors' graphs come from safety.launch.
+MODEL_OF = {'near': 'person_near.yaml', 'columns': 'person_columns.yaml'}
+
+
+def run_graph(port, locator, ticks):
+    """ticks/s and the latencies (ms) of one graph; locator None: no safety node."""
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
+    safety = locator is not None
+    args = ['safety:=%s' % str(safety).lower()]
+    if safety:
+        args += ['safety_locator:=' + locator,
+                 'safety_model:=' + os.path.join(MODELS, MODEL_OF.get(locator, MODEL_OF['near']))]
     launch = subprocess.Popen(
         ['roslaunch', '-p', str(port), '--skip-log-check',
          os.path.join(ROOT, 'launch', 'navigation.launch'), 'learner:=false', 'ekf:=false',
-         'safety:=%s' % str(safety).lower(),
-         'world:=' + os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')],
+         'world:=' + os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')] + args,
         env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         out = subprocess.run(['/usr/bin/python3', os.path.realpath(__file__), '--client',
                               '--ticks', str(ticks), '--safety', str(int(safety))],
                              env=env, stdout=subprocess.PIPE, universal_newlines=True,
                              timeout=600)
-        return [float(v) for v in out.stdout.strip().splitlines()[-1].split()]
+        values = [float(v) for v in out.stdout.strip().splitlines()[-1].split()]
+        return values[0], values[1:]
     finally:
         launch.terminate()
         launch.wait()
@@ -109,21 +120,29 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--ticks', type=int, default=600)
     ap.add_argument('--port', type=int, default=11541)
+    ap.add_argument('--locators', default='near,columns,hog,ssd',
+                    help='comma-separated safety backends, one graph each (default: all four)')
+    ap.add_argument('--box-ticks', type=int, default=100,
+                    help='ticks of the graphs with a box detector (ssd, hog: slower per frame)')
     ap.add_argument('--client', action='store_true', help=argparse.SUPPRESS)
     ap.add_argument('--safety', type=int, default=1, help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.client:
         client(args.ticks, bool(args.safety))
         return
-    without = run_graph(args.port, False, args.ticks)
-    with_safety = run_graph(args.port + 1, True, args.ticks)
-    lat = sorted(with_safety[1:])
-    print('| graph (lockstep, track_people, no EKF, stand-in learner) | ticks/s | '
+    locators = [v for v in args.locators.split(',') if v]
+    rate, _ = run_graph(args.port, None, args.ticks)
+    print('| graph (lockstep, track_people, no EKF, stand-in learner) | ticks | ticks/s | '
           'safety latency median ms | p95 ms |')
-    print('|---|---|---|---|')
-    print('| simulator, no camera subscriber | %.0f | - | - |' % without[0])
-    print('| simulator + safety_node (camera rendered every tick) | %.0f | %.2f | %.2f |' % (
-        with_safety[0], lat[len(lat) // 2], lat[int(len(lat) * 0.95)]))
+    print('|---|---|---|---|---|')
+    print('| simulator, no camera subscriber | %d | %.0f | - | - |' % (args.ticks, rate))
+    for i, locator in enumerate(locators):
+        ticks = args.box_ticks if locator in ('ssd', 'hog') else args.ticks
+        rate, lat = run_graph(args.port + 1 + i, locator, ticks)
+        lat.sort()
+        print('| simulator + safety_node, locator %s (camera rendered every tick) | %d | %.0f | '
+              '%.2f | %.2f |' % (locator, ticks, rate, lat[len(lat) // 2],
+                                 lat[int(len(lat) * 0.95)]), flush=True)
 
 
 if __name__ == '__main__':

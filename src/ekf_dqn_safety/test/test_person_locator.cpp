@@ -19,3 +19,18 @@ TEST(CameraGeometry, ColumnsAndDepthToBaseLink) {
   EXPECT_LT(g.toBase(79.0, 2.0).y, 0.0);
   EXPECT_NEAR(g.bearing(79.5), -28.5 * M_PI / 180.0, 1e-9);
 }
+
+TEST(CameraGeometry, ScaledToAnotherWidthKeepsTheFieldOfView) {
+  const CameraGeometry g = CameraGeometry::fromFov(57.0, 80, 0.10, 0.02);
+  const CameraGeometry wide = g.scaledTo(640);
+  const CameraGeometry direct = CameraGeometry::fromFov(57.0, 640, 0.10, 0.02);
+  EXPECT_NEAR(wide.fx, direct.fx, 1e-9);
+  EXPECT_NEAR(wide.cx, direct.cx, 1e-9);
+  EXPECT_EQ(wide.width, 640);
+  EXPECT_NEAR(wide.bearing(-0.5), 28.5 * M_PI / 180.0, 1e-9);
+  EXPECT_DOUBLE_EQ(wide.mount_y, 0.02);
+  // Unknown width: nothing to scale from.
+  CameraGeometry unknown = g;
+  unknown.width = 0;
+  EXPECT_DOUBLE_EQ(unknown.scaledTo(640).fx, g.fx);
+}

@@ -34,7 +34,8 @@ class BoxPersonLocator : public PersonLocator {
   // Boxes of the people in an 8-bit BGR image, already thresholded by score.
   virtual std::vector<PersonBox> detect(const cv::Mat& bgr) = 0;
   // detect() on the frame's image, then each box's centre column and depth through
-  // CameraGeometry::toBase. A box without valid depth yields no point: a range cannot be
+  // CameraGeometry::toBase (the camera scaled to the frame's width: a box detector takes
+  // any resolution). A box without valid depth yields no point: a range cannot be
   // made up, and the depth camera's own gaps are the node's business (frameProblem).
   std::vector<PersonPoint> locate(const FrameView& frame) override;
   const CameraGeometry& camera() const { return camera_; }

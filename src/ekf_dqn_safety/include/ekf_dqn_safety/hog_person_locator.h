@@ -1,5 +1,6 @@
 // The baseline: OpenCV's HOG + linear SVM people detector (Dalal and Triggs), whose weights
-// ship inside OpenCV. It finds upright people at least 128 px tall in the image it scans.
+// ship inside OpenCV. It finds upright people at least 128 px tall in the image it scans; an
+// image smaller than its 64 x 128 window (the simulator's 80 x 60 camera) is enlarged first.
 #pragma once
 
 #include <opencv2/objdetect.hpp>

@@ -16,7 +16,8 @@ class NearLocator : public PersonLocator {
   NearLocator(ModelInfo info, CameraGeometry camera, double threshold, double horizon_row);
   std::vector<PersonPoint> locate(const FrameView& frame) override;
   std::string name() const override;
-  float lastProbability() const { return last_p_; }
+  // The classifier's p(person near) of the last frame, whether or not it fired.
+  float frameScore(const std::vector<PersonPoint>&) const override { return last_p_; }
 
  private:
   PersonClassifier classifier_;

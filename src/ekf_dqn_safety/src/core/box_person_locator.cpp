@@ -42,12 +42,13 @@ std::optional<double> boxDepth(const FrameView& frame, const cv::Rect2d& box, do
 
 std::vector<PersonPoint> BoxPersonLocator::locate(const FrameView& frame) {
   std::vector<PersonPoint> points;
+  const CameraGeometry camera = camera_.scaledTo(frame.width);
   for (const PersonBox& b : detect(bgrImage(frame))) {
     const std::optional<double> z = boxDepth(frame, b.box);
     if (!z) continue;
     // Pixel u covers [u - 0.5, u + 0.5] in CameraGeometry's columns, so the box's centre
     // column is its centre in pixel edges minus a half.
-    PersonPoint p = camera_.toBase(b.box.x + b.box.width / 2.0 - 0.5, *z);
+    PersonPoint p = camera.toBase(b.box.x + b.box.width / 2.0 - 0.5, *z);
     p.confidence = b.score;
     points.push_back(p);
   }

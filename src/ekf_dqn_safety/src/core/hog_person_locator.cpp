@@ -19,6 +19,18 @@ std::vector<PersonBox> HogPersonLocator::detect(const cv::Mat& bgr) {
     cv::resize(bgr, img, cv::Size(config_.scan_width, cvRound(bgr.rows / to_frame)), 0, 0,
                cv::INTER_AREA);
   }
+  // OpenCV's scan reads past an image smaller than its window (and crashes on it): enlarge
+  // such an image until the window fits, so a person filling a small frame can be found.
+  const double grow = std::max(static_cast<double>(hog_.winSize.width) / img.cols,
+                               static_cast<double>(hog_.winSize.height) / img.rows);
+  if (grow > 1.0) {
+    const cv::Size size(std::max(hog_.winSize.width, cvCeil(img.cols * grow)),
+                        std::max(hog_.winSize.height, cvCeil(img.rows * grow)));
+    to_frame *= static_cast<double>(img.cols) / size.width;
+    cv::Mat big;
+    cv::resize(img, big, size, 0, 0, cv::INTER_LINEAR);
+    img = big;
+  }
   std::vector<cv::Rect> found;
   std::vector<double> margins;
   hog_.detectMultiScale(img, found, margins, config_.hit_threshold,

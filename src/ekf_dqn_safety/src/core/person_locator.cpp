@@ -1,5 +1,6 @@
 #include "ekf_dqn_safety/person_locator.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ekf_dqn_safety {
@@ -10,6 +11,17 @@ CameraGeometry CameraGeometry::fromFov(double hfov_deg, int width, double mount_
   g.cx = (width - 1) / 2.0;
   g.mount_x = mount_x;
   g.mount_y = mount_y;
+  g.width = width;
+  return g;
+}
+
+CameraGeometry CameraGeometry::scaledTo(int new_width) const {
+  if (width <= 0 || new_width == width) return *this;
+  const double k = static_cast<double>(new_width) / width;
+  CameraGeometry g = *this;
+  g.fx = fx * k;
+  g.cx = (cx + 0.5) * k - 0.5;
+  g.width = new_width;
   return g;
 }
 
@@ -19,6 +31,12 @@ PersonPoint CameraGeometry::toBase(double u, double z) const {
   p.x = mount_x + z;
   p.y = mount_y - (u - cx) / fx * z;
   return p;
+}
+
+float PersonLocator::frameScore(const std::vector<PersonPoint>& found) const {
+  float best = 0.0f;
+  for (const auto& p : found) best = std::max(best, static_cast<float>(p.confidence));
+  return best;
 }
 
 double CameraGeometry::bearing(double u) const { return std::atan2(-(u - cx), fx); }

@@ -7,10 +7,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 
-#include "ekf_dqn_safety/column_locator.h"
-#include "ekf_dqn_safety/near_locator.h"
+#include "ekf_dqn_safety/sonar_points.h"
 
 namespace ekf_dqn_safety {
 namespace {
@@ -24,24 +22,34 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   ekf_dqn_common::StrictParams p(pnh, "the ekf_dqn_safety README");
   p.get("enabled", o.enabled);
   p.get("lockstep", o.lockstep);
-  p.get("locator", o.locator);
-  p.get("model", o.model);
+  p.get("locator", o.perception.backend);
+  p.get("model", o.perception.model);
   p.get("frame_wait", o.frame_wait);
-  p.get("threads", o.threads);
+  p.get("threads", o.perception.threads);
   p.get("threshold", o.braking.threshold);
+  o.perception.threshold = o.braking.threshold;
+  p.get("ssd/graph", o.perception.ssd.graph_path);
+  p.get("ssd/text_graph", o.perception.ssd.text_graph_path);
+  p.get("ssd/input_size", o.perception.ssd.input_width);
+  o.perception.ssd.input_height = o.perception.ssd.input_width;
+  p.get("ssd/score_threshold", o.perception.ssd.score_threshold);
+  p.get("hog/scan_width", o.perception.hog.scan_width);
+  p.get("hog/hit_threshold", o.perception.hog.hit_threshold);
+  p.get("hog/score_threshold", o.perception.hog.score_threshold);
   p.get("clear_frames", o.braking.clear_frames);
   p.get("camera_timeout", o.braking.camera_timeout);
   p.get("use_sonar", o.use_sonar);
   p.get("sonar_range", o.sonar_range);
-  p.get("camera/hfov_deg", o.hfov_deg);
-  p.get("camera/mount_x", o.mount_x);
-  p.get("camera/mount_y", o.mount_y);
+  p.get("camera/hfov_deg", o.perception.hfov_deg);
+  p.get("camera/mount_x", o.perception.mount_x);
+  p.get("camera/mount_y", o.perception.mount_y);
   p.get("camera/min_depth", o.min_depth);
   p.get("camera/max_depth", o.max_depth);
   p.get("ssm/reaction_time", o.ssm.reaction_time);
   // 0: the interval between the learner's commands (the control tick: a command holds
   // that long before the next decision can change it).
   o.reaction_from_commands = o.ssm.reaction_time == 0.0;
+  // Until two commands have come, the period is not known: the paper task's tick.
   if (o.reaction_from_commands) o.ssm.reaction_time = 0.1;
   p.get("ssm/decel", o.ssm.decel);
   p.get("ssm/person_separation", o.ssm.person_separation);
@@ -60,11 +68,22 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.get("tracks/sonar_sigma", o.tracker.sonar_sigma);
   p.rejectUnknown();
   if (!(o.frame_wait > 0)) p.fail("frame_wait", "> 0");
-  if (o.threads < 1) p.fail("threads", ">= 1");
-  if (o.locator != "near" && o.locator != "columns") p.fail("locator", "near or columns");
-  if (o.enabled && o.model.empty()) p.fail("model", "set (the model's .yaml)");
+  const PerceptionOptions& v = o.perception;
+  if (v.threads < 1) p.fail("threads", ">= 1");
+  const bool network = v.backend == "near" || v.backend == "columns";
+  if (!network && v.backend != "ssd" && v.backend != "hog") p.fail("locator", perceptionBackends());
+  if (o.enabled && network && v.model.empty()) p.fail("model", "set (the model's .yaml)");
+  if (o.enabled && v.backend == "ssd" &&
+      (v.ssd.graph_path.empty() || v.ssd.text_graph_path.empty()))
+    p.fail("ssd/graph", "set, with ssd/text_graph (launch/safety.launch sets both)");
+  if (v.ssd.input_width < 32) p.fail("ssd/input_size", ">= 32 px");
+  if (!(v.ssd.score_threshold > 0 && v.ssd.score_threshold < 1))
+    p.fail("ssd/score_threshold", "in (0, 1)");
+  if (v.hog.scan_width < 0) p.fail("hog/scan_width", ">= 0 px (0: as the frame comes)");
+  if (!(v.hog.score_threshold >= 0 && v.hog.score_threshold < 1))
+    p.fail("hog/score_threshold", "in [0, 1)");
   if (!(o.sonar_range > 0 && o.sonar_range <= 10)) p.fail("sonar_range", "in (0, 10] m");
-  if (!(o.hfov_deg > 0 && o.hfov_deg < 180)) p.fail("camera/hfov_deg", "in (0, 180)");
+  if (!(v.hfov_deg > 0 && v.hfov_deg < 180)) p.fail("camera/hfov_deg", "in (0, 180)");
   if (!(o.min_depth >= 0 && o.max_depth > o.min_depth)) p.fail("camera/max_depth", "> min_depth");
   try {
     checkSsmConfig(o.ssm);
@@ -113,56 +132,16 @@ FrameView view(const sensor_msgs::Image& rgb, const sensor_msgs::Image& depth) {
   return f;
 }
 
-// Sonar returns (x, y in base_link) nearer than `range`: the simulator's cloud is x, y, z,
-// range float32 per sonar; a reading at its max range is no echo.
-std::vector<PersonPoint> sonarPoints(const sensor_msgs::PointCloud2& m, double range,
-                                     std::string* problem) {
-  std::vector<PersonPoint> out;
-  int ox = -1, oy = -1, orange = -1;
-  for (const auto& f : m.fields) {
-    if (f.datatype != sensor_msgs::PointField::FLOAT32) continue;
-    if (f.name == "x") ox = static_cast<int>(f.offset);
-    if (f.name == "y") oy = static_cast<int>(f.offset);
-    if (f.name == "range") orange = static_cast<int>(f.offset);
-  }
-  const size_t n = static_cast<size_t>(m.width) * m.height;
-  const auto inside = [&](int offset) {
-    return offset >= 0 && static_cast<size_t>(offset) + 4 <= m.point_step;
-  };
-  if (!inside(ox) || !inside(oy) || (orange >= 0 && !inside(orange)) || m.is_bigendian ||
-      m.data.size() < n * m.point_step) {
-    *problem = "sonar cloud without float32 x, y or shorter than its size says";
-    return out;
-  }
-  for (size_t i = 0; i < n; ++i) {
-    const uint8_t* p = m.data.data() + i * m.point_step;
-    float x, y, r = 0.0f;
-    std::memcpy(&x, p + ox, 4);
-    std::memcpy(&y, p + oy, 4);
-    if (orange >= 0) std::memcpy(&r, p + orange, 4);
-    if (!std::isfinite(x) || !std::isfinite(y)) continue;
-    if (orange < 0) r = std::hypot(x, y);
-    if (!(r < range)) continue;
-    PersonPoint q;
-    q.x = x;
-    q.y = y;
-    out.push_back(q);
-  }
-  return out;
-}
-
-ModelInfo modelOf(const NodeOptions& o) {
-  return o.locator == "columns" ? loadColumnModelInfo(o.model).model : loadModelInfo(o.model);
-}
-
-std::unique_ptr<PersonLocator> makeLocator(const NodeOptions& o, const CameraGeometry& g) {
-  if (o.locator == "columns") {
-    ColumnLocatorOptions c;
-    c.threads = o.threads;
-    return std::make_unique<ColumnLocator>(o.model, g, c);
-  }
-  const ModelInfo info = loadModelInfo(o.model);
-  return std::make_unique<NearLocator>(info, g, o.braking.threshold, (info.height - 1) / 2.0);
+CloudView cloudView(const sensor_msgs::PointCloud2& m) {
+  CloudView c;
+  for (const auto& f : m.fields)
+    c.fields.push_back({f.name, f.offset, f.datatype == sensor_msgs::PointField::FLOAT32});
+  c.point_step = m.point_step;
+  c.points = static_cast<std::size_t>(m.width) * m.height;
+  c.data = m.data.data();
+  c.size = m.data.size();
+  c.big_endian = m.is_bigendian;
+  return c;
 }
 
 }  // namespace
@@ -171,6 +150,7 @@ SafetyRos::SafetyRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     : opt_(loadOptions(pnh)),
       health_(checked(opt_.braking)),
       tracker_(opt_.tracker),
+      ssm_(opt_.ssm),
       gate_(opt_.frame_wait) {
   cmd_pub_ = nh.advertise<geometry_msgs::TwistStamped>("cmd_vel", 10);
   status_pub_ = nh.advertise<ekf_dqn_msgs::SafetyStatus>("safety/status", 10);
@@ -180,11 +160,15 @@ SafetyRos::SafetyRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     ROS_WARN("%s: disabled (~enabled false): nav/cmd_vel passes to cmd_vel unchanged", name());
     return;
   }
-  cv::setNumThreads(opt_.threads);
-  info_ = modelOf(opt_);
-  const ModelInfo& info = info_;
-  camera_ = CameraGeometry::fromFov(opt_.hfov_deg, info.width, opt_.mount_x, opt_.mount_y);
-  locator_ = makeLocator(opt_, camera_);
+  cv::setNumThreads(opt_.perception.threads);
+  try {
+    perception_ = makePerception(opt_.perception);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("parameter ~locator: ") + e.what());
+  }
+  const auto& input = perception_.input;
+  const std::string size =
+      input ? std::to_string(input->width) + "x" + std::to_string(input->height) : "any size";
   rgb_sub_ = nh.subscribe(kRgbTopic, 4, &SafetyRos::onRgb, this, hints);
   depth_sub_ = nh.subscribe(kDepthTopic, 4, &SafetyRos::onDepth, this, hints);
   if (opt_.use_sonar) sonar_sub_ = nh.subscribe(kSonarTopic, 4, &SafetyRos::onSonar, this, hints);
@@ -192,8 +176,8 @@ SafetyRos::SafetyRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
     manifest_sub_ = nh.subscribe("mission/status", 10, &SafetyRos::onManifest, this, hints);
     timer_ = nh.createWallTimer(ros::WallDuration(0.02), &SafetyRos::onTimer, this);
   }
-  ROS_INFO("%s: %s, %dx%d, sonar %s, protective distance %.2f m (people) / %.2f m (unknown)%s",
-           name(), locator_->name().c_str(), info.width, info.height, opt_.use_sonar ? "on" : "off",
+  ROS_INFO("%s: %s, frames %s, sonar %s, protective distance %.2f m (people) / %.2f m (unknown)%s",
+           name(), perception_.locator->name().c_str(), size.c_str(), opt_.use_sonar ? "on" : "off",
            opt_.ssm.person_separation, opt_.ssm.unknown_separation,
            opt_.lockstep ? ", lockstep" : "");
 }
@@ -210,7 +194,7 @@ void SafetyRos::locate(const ImagePtr& rgb, const ImagePtr& depth) {
   const double stamp = rgb->header.stamp.toSec();
   const FrameView f = view(*rgb, *depth);
   Decision d;
-  const auto problem = frameProblem(f, info_);
+  const auto problem = perception_.frameProblem(f);
   people_.clear();
   if (problem) {
     ++bad_frames_;
@@ -220,14 +204,10 @@ void SafetyRos::locate(const ImagePtr& rgb, const ImagePtr& depth) {
   } else {
     try {
       const auto t0 = std::chrono::steady_clock::now();
-      people_ = locator_->locate(f);
+      people_ = perception_.locator->locate(f);
       last_ms_ =
           std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      // The backend's highest person score this frame (near: its classifier's p).
-      last_p_ = 0.0f;
-      for (const auto& q : people_) last_p_ = std::max(last_p_, static_cast<float>(q.confidence));
-      if (auto* near = dynamic_cast<NearLocator*>(locator_.get()))
-        last_p_ = near->lastProbability();
+      last_p_ = perception_.locator->frameScore(people_);
       ++frames_;
       d = health_.onFrame(stamp, 0.0);
     } catch (const std::exception& e) {
@@ -247,7 +227,7 @@ void SafetyRos::locate(const ImagePtr& rgb, const ImagePtr& depth) {
 
 void SafetyRos::onSonar(const sensor_msgs::PointCloud2ConstPtr& m) {
   std::string problem;
-  sonar_ = sonarPoints(*m, opt_.sonar_range, &problem);
+  sonar_ = sonarPoints(cloudView(*m), opt_.sonar_range, &problem);
   if (!problem.empty()) ROS_WARN_THROTTLE(5.0, "%s: sonar ignored: %s", name(), problem.c_str());
   sonar_stamp_ = m->header.stamp.toSec();
   if (opt_.lockstep) {
@@ -323,7 +303,7 @@ void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& g
   if (last_decision_ >= 0.0 && stamp > last_decision_) {
     const double period = std::min(stamp - last_decision_, 1.0);
     pose_ = integrate(pose_, last_out_, period);
-    if (opt_.reaction_from_commands) opt_.ssm.reaction_time = std::max(period, 0.02);
+    if (opt_.reaction_from_commands) ssm_.reaction_time = std::max(period, 0.02);
   }
   last_decision_ = stamp;
   // Only this instant's detections: older frames and scans are in the tracks already.
@@ -331,11 +311,11 @@ void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& g
   const auto& people = std::abs(people_stamp_ - stamp) < 1e-6 ? people_ : none;
   std::vector<PersonPoint> unlabelled, in_view;
   if (std::abs(sonar_stamp_ - stamp) < 1e-6) {
-    const double half = opt_.hfov_deg * M_PI / 360.0;
+    const double half = opt_.perception.hfov_deg * M_PI / 360.0;
     for (const auto& p : sonar_) {
-      const double depth = p.x - camera_.mount_x;
+      const double depth = p.x - opt_.perception.mount_x;
       const bool seen = depth >= opt_.min_depth && depth <= opt_.max_depth &&
-                        std::abs(std::atan2(p.y - camera_.mount_y, depth)) < half;
+                        std::abs(std::atan2(p.y - opt_.perception.mount_y, depth)) < half;
       (seen ? in_view : unlabelled).push_back(p);
     }
   }
@@ -349,7 +329,7 @@ void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& g
     d.command = {};
     d.reason = health.reason;
   } else {
-    d = ekf_dqn_safety::decide({cmd.twist.linear.x, cmd.twist.angular.z}, around, opt_.ssm);
+    d = ekf_dqn_safety::decide({cmd.twist.linear.x, cmd.twist.angular.z}, around, ssm_);
     out.twist = geometry_msgs::Twist();
     out.twist.linear.x = d.command.v;
     out.twist.angular.z = d.command.omega;
@@ -380,13 +360,13 @@ void SafetyRos::publishStatus(const ros::Time& stamp, const Decision& health, co
   s.angular_out = d ? static_cast<float>(d->command.omega) : 0.0f;
   s.tracks = static_cast<uint32_t>(around.size());
   s.nearest_range = -1.0f;
-  s.locator = locator_ ? locator_->name() : "";
+  s.locator = perception_.locator ? perception_.locator->name() : "";
   if (d && d->limiting >= 0)
     for (const auto& o : around)
       if (o.id == d->limiting) s.limiting = obstacleLabel(o);
   double best = 1e9;
   for (const auto& o : around) {
-    const double r = separationNow(o, opt_.ssm);
+    const double r = separationNow(o, ssm_);
     if (r >= best) continue;
     best = r;
     const double dist = std::hypot(o.x, o.y);

@@ -17,8 +17,7 @@
 
 #include "ekf_dqn_safety/braking_policy.h"
 #include "ekf_dqn_safety/frame_pairer.h"
-#include "ekf_dqn_safety/model_info.h"
-#include "ekf_dqn_safety/person_locator.h"
+#include "ekf_dqn_safety/perception.h"
 #include "ekf_dqn_safety/person_tracker.h"
 #include "ekf_dqn_safety/ssm.h"
 #include "ekf_dqn_safety/tick_gate.h"
@@ -28,14 +27,10 @@ namespace ekf_dqn_safety {
 struct NodeOptions {
   bool enabled = true;
   bool lockstep = false;
-  std::string locator = "near";  // perception backend
-  std::string model;             // the backend's model .yaml
+  PerceptionOptions perception;  // the backend, its model and the camera as mounted
   double frame_wait = 2.0;       // wall s a lockstep command waits for its frame
-  int threads = 2;               // OpenCV's threads for inference
   bool use_sonar = true;
-  double sonar_range = 2.5;  // m: returns farther away are not tracked
-  double hfov_deg = 57.0;    // the camera, as mounted
-  double mount_x = 0.10, mount_y = 0.0;
+  double sonar_range = 2.5;                 // m: returns farther away are not tracked
   double min_depth = 0.5, max_depth = 4.5;  // what the depth camera can measure
   BrakingConfig braking;                    // fail-safe: frames that stop coming or cannot be read
   SsmConfig ssm;
@@ -63,12 +58,11 @@ class SafetyRos {
   void publishStatus(const ros::Time& stamp, const Decision& health, const SsmDecision* d,
                      const std::vector<Obstacle>& around);
 
-  NodeOptions opt_;
-  ModelInfo info_;
-  std::unique_ptr<PersonLocator> locator_;
-  CameraGeometry camera_;
+  const NodeOptions opt_;
+  Perception perception_;
   BrakingPolicy health_;
   PersonTracker tracker_;
+  SsmConfig ssm_;  // opt_.ssm with the reaction time the command period gives
   FramePairer<ImagePtr, ImagePtr> pairer_;
   TickGate<geometry_msgs::TwistStamped> gate_;
   std::vector<PersonPoint> people_, sonar_;  // of the newest frame / scan
