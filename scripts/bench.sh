@@ -54,6 +54,10 @@ section "training run through the full ROS stack, EKF-DQN(p=1), $episodes episod
 /usr/bin/python3 scripts/bench_training.py --episodes "$episodes" --sim-us "$sim_us" \
   --ekf-us "$ekf_us" || status=1
 
+safety_episodes="${BENCH_SAFETY_EPISODES:-20}"
+section "training run with the safety node in the loop, people track, $safety_episodes episodes (target >= 250 steps/s)"
+/usr/bin/python3 scripts/bench_training.py --episodes "$safety_episodes" --safety || status=1
+
 section "experiment sweep: 1 vs N ROS graphs at a time (make reproduce: target <= 30 min)"
 /usr/bin/python3 scripts/bench_sweep.py || status=1
 

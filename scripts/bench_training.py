@@ -6,7 +6,8 @@ subscriber, so no camera rendering) on a private master port, trains --episodes 
 of --algo, and prints a table: wall time, steps/s, and where the learner's wall time per
 step went (network forward pass and updates vs waiting for the environment, which is ROS
 transport + simulator + EKF). `--sim-us` and `--ekf-us` (per tick, from sim_bench and
-ekf_bench in the same `make bench`) split the wait further.
+ekf_bench in the same `make bench`) split the wait further. `--safety` runs the same on the
+people track with the safety node in the loop (camera rendered every tick).
 """
 import argparse
 import json
@@ -30,12 +31,18 @@ def main():
     parser.add_argument('--ekf-us', type=float, default=None,
                         help='EKF core cost per tick (us), to split the wait')
     parser.add_argument('--keep', help='runs root to keep the run in (default: a temp dir)')
+    parser.add_argument('--safety', action='store_true',
+                        help='the safety node in the loop, on config/worlds/track_people.yaml')
     args = parser.parse_args()
 
     runs_root = args.keep or tempfile.mkdtemp(prefix='bench_training_')
+    os.makedirs(runs_root, exist_ok=True)
     cmd = ['roslaunch', '-p', str(args.port), os.path.join(ROOT, 'launch', 'navigation.launch'),
            'algo:=' + args.algo, 'episodes:=%d' % args.episodes, 'seed:=%d' % args.seed,
            'run_name:=bench', 'runs_root:=' + runs_root, 'overwrite:=true', 'evaluate:=false']
+    if args.safety:
+        cmd += ['safety:=true',
+                'world:=' + os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')]
     start = time.monotonic()
     with open(os.path.join(runs_root, 'roslaunch.log'), 'w') as log:
         subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, check=False)
@@ -49,8 +56,9 @@ def main():
     split = summary['wall_time_split']
     ms = split['ms_per_step']
     per_step_ms = sum(ms.values())
-    print('| training run (%s, %d episodes, seed %d) | value |'
-          % (args.algo, args.episodes, args.seed))
+    print('| training run (%s, %d episodes, seed %d%s) | value |'
+          % (args.algo, args.episodes, args.seed,
+             ', safety node, track_people' if args.safety else ''))
     print('|---|---|')
     print('| status | %s |' % summary['status'])
     print('| wall time, launch to exit | %.1f s |' % wall)

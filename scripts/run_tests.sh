@@ -15,35 +15,47 @@ source catkin_ws/devel/setup.bash
 set -u
 
 status=0
-echo "== lint"
+# Wall time per section, printed with the summary: which part of `make test` costs what.
+section_names=() section_secs=() section_start=$SECONDS
+section() {
+  [ ${#section_names[@]} -eq 0 ] || section_secs+=($((SECONDS - section_start)))
+  section_names+=("$1")
+  section_start=$SECONDS
+  echo "== $1"
+}
+section "lint"
 scripts/lint.py --junit "$results/lint/lint.xml" || status=1
 
-echo "== gtest + rostest (catkin run_tests)"
+section "gtest + rostest (catkin run_tests)"
 # Build test binaries on both cores, then run the tests one at a time: rostests start
 # their own masters and would compete for the CPU otherwise.
 (cd catkin_ws && catkin_make tests -j2 >"$results/build_tests.log" 2>&1) ||
   { status=1; tail -50 "$results/build_tests.log"; }
 (cd catkin_ws && catkin_make run_tests -j1) || status=1
 
-echo "== pytest (ROS-free modules)"
+section "pytest (ROS-free modules)"
 /usr/bin/python3 -m pytest -q --junitxml="$results/pytest/pytest.xml" || status=1
 
-echo "== make reproduce in small (tests/reproduce_smoke_test.py: 4 short runs through the stack)"
+section "make reproduce in small (tests/reproduce_smoke_test.py: 4 short runs through the stack)"
 /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/reproduce_smoke_test.py \
   --junitxml="$results/pytest/reproduce_smoke.xml" || status=1
 
-echo "== make run (tests/run_script_test.py: exit codes, messages, kill and resume through run.sh)"
+section "make run (tests/run_script_test.py: exit codes, messages, kill and resume through run.sh)"
 /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/run_script_test.py \
   --junitxml="$results/pytest/run_script.xml" || status=1
 
-echo "== make run RECORD=1, then make report (tests/report_smoke_test.py: the run report of a real bag)"
+section "make run RECORD=1, then make report (tests/report_smoke_test.py: the run report of a real bag)"
 /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/report_smoke_test.py \
   --junitxml="$results/pytest/report_smoke.xml" || status=1
 
-echo "== catkin_make install, then one episode from the install space (tests/install_smoke_test.py)"
+section "catkin_make install, then one episode from the install space (tests/install_smoke_test.py)"
 /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/install_smoke_test.py \
   --junitxml="$results/pytest/install_smoke.xml" || status=1
 
-echo "== summary"
+section "summary"
+section_secs+=($((SECONDS - section_start)))
+for i in "${!section_names[@]}"; do
+  [ "${section_names[$i]}" = summary ] || printf '%6d s  %s\n' "${section_secs[$i]}" "${section_names[$i]}"
+done
 scripts/test_summary.py "$results" || status=1
 exit $status

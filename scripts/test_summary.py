@@ -5,7 +5,8 @@ rostest writes two files per test node: rosunit-<test-name>.xml with the node's 
 and a rostest-*.xml wrapper with one case, `test<test-name>`, for the node as a whole.
 A wrapper case is counted only when it failed without a failing case of its own node
 behind it (a crash, a time-out, a missing result), so nothing is counted twice.
-Exits non-zero if anything failed or no test ran at all.
+Exits non-zero if anything failed or no test ran at all. Then the slowest ten units with
+their times: a rostest (its wrapper's time), a gtest binary, a pytest file.
 """
 import glob
 import os
@@ -58,8 +59,58 @@ def summarise(folder):
     return counts, failed_names
 
 
+def _seconds(node):
+    try:
+        return float(node.get('time') or 0.0)
+    except ValueError:
+        return 0.0
+
+
+def unit_times(folder):
+    """{unit: seconds}: rostest files, gtest binaries and pytest files, from their JUnit XML."""
+    times = {}
+    for path in sorted(glob.glob(os.path.join(folder, '**', '*.xml'), recursive=True)):
+        base = os.path.basename(path)
+        if base.startswith('rosunit-'):
+            continue  # its rostest- wrapper holds the whole test's time
+        try:
+            root = ET.parse(path).getroot()
+        except ET.ParseError:
+            continue
+        if base.startswith('rostest-'):
+            name = 'rostest ' + base[len('rostest-'):-len('.xml')]
+            times[name] = times.get(name, 0.0) + _seconds(root)
+            continue
+        suites = [root] if root.tag == 'testsuite' else list(root.iter('testsuite'))
+        pytest = any(s.get('name') == 'pytest' for s in suites)
+        if not pytest:
+            name = 'gtest ' + base[len('gtest-'):-len('.xml')] if base.startswith('gtest-') \
+                else base[:-len('.xml')]
+            total = _seconds(root) if root.get('time') else sum(_seconds(s) for s in suites)
+            times[name] = times.get(name, 0.0) + total
+            continue
+        for case in root.iter('testcase'):
+            # pytest's classname is the dotted module path and the class: keep the module.
+            module = (case.get('classname') or '?').split('.')
+            while len(module) > 1 and module[-1][:1].isupper():
+                module.pop()
+            name = 'pytest ' + '/'.join(module) + '.py'
+            times[name] = times.get(name, 0.0) + _seconds(case)
+    return times
+
+
+def print_slowest(folder, n=10):
+    times = unit_times(folder)
+    if not times:
+        return
+    print('slowest %d of %d test units (s):' % (min(n, len(times)), len(times)))
+    for name, sec in sorted(times.items(), key=lambda kv: -kv[1])[:n]:
+        print('%8.1f  %s' % (sec, name))
+
+
 def main():
     folder = sys.argv[1] if len(sys.argv) > 1 else 'catkin_ws/build/test_results'
+    print_slowest(folder)
     counts, failed_names = summarise(folder)
     for name in failed_names:
         print('FAILED: %s' % name)
