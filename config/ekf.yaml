@@ -24,7 +24,7 @@ time:                     # event mode only (lockstep: the simulator owns time)
 # Unset = no limit check (NaN / Inf are always rejected).
 
 prediction:
-  horizon: 2              # P: states 1..P ticks ahead in ekf/prediction
+  horizon: 3              # P: states 1..P ticks ahead in ekf/prediction (EKF-DQN(1) to (3))
   period: 0.1             # s between horizons (the control period); the stack replaces it by
                           # the name simulator/control_period, so the tick is set once
 

@@ -16,7 +16,8 @@ publish_tf: true            # odom -> base_link from wheel odometry
 map_frame: map
 odom_frame: odom
 base_frame: base_link
-start_sigma_xy: 0.05        # m, initialpose covariance
+start_sigma_xy: 0.05        # m, initialpose covariance (and its error, with initialpose_noise)
 start_sigma_theta: 0.05     # rad
-initialpose_noise: false    # true: initialpose = start + N(0, start_sigma_*), not the exact start
+initialpose_noise: true     # initialpose = start + N(0, start_sigma_*): a robot put down by hand on a
+                            # marked start; false: the exact start (ground truth, tests only)
 people_yield: false         # true: people wait while their next step would touch the robot

@@ -1,5 +1,6 @@
-"""make reproduce in small, through the real stack: 2 algorithms x 2 seeds x 3 episodes, 2
-ROS graphs at a time, then the report; a second invocation runs nothing again.
+"""make reproduce in small, through the real stack: 2 algorithms x 2 seeds x 3 episodes and
+EKF-DQN(0) (the filtered state, ekf/odom) x 1 seed, 2 ROS graphs at a time, then the report;
+a second invocation runs nothing again.
 
 Run by scripts/run_tests.sh (pytest, needs the built workspace sourced, no roscore).
 """
@@ -22,6 +23,8 @@ groups:
   - {{name: dqn, label: DQN, algo: dqn, task: default, seeds: [7, 8], episodes: 3}}
   - {{name: ekf_dqn_p1, label: EKF-DQN, algo: ekf_dqn_p1, task: default, seeds: [7, 8],
      episodes: 3}}
+  - {{name: ekf_dqn_p0, label: EKF-DQN(0), algo: ekf_dqn_p0, task: default, seeds: [7],
+     episodes: 3}}
 """
 
 
@@ -42,10 +45,11 @@ def sweep(tmp_path_factory):
 def test_every_run_trains_and_evaluates_in_parallel(sweep):
     tmp, _, first = sweep
     assert first.returncode == 0, first.stdout[-3000:] + first.stderr[-3000:]
-    assert '4 to do, 2 at a time' in first.stdout
+    assert '5 to do, 2 at a time' in first.stdout
     ports = {line.split()[-1] for line in first.stdout.splitlines() if ' on port ' in line}
     assert 1 <= len(ports) <= 2
-    for name in ('dqn_seed7', 'dqn_seed8', 'ekf_dqn_p1_seed7', 'ekf_dqn_p1_seed8'):
+    for name in ('dqn_seed7', 'dqn_seed8', 'ekf_dqn_p1_seed7', 'ekf_dqn_p1_seed8',
+                 'ekf_dqn_p0_seed7'):
         folder = tmp / 'runs' / name
         summary = json.loads((folder / 'summary.json').read_text())
         evaluation = json.loads((folder / 'eval_summary.json').read_text())
@@ -62,8 +66,10 @@ def test_every_run_trains_and_evaluates_in_parallel(sweep):
         # The EKF's period is the simulator's: the parameter names it.
         assert environment['ekf/prediction/period'] == 'simulator/control_period'
         assert environment['world'] == 'track.yaml' and len(environment['world_sha256']) == 64
+    p0 = yaml.safe_load((tmp / 'runs' / 'ekf_dqn_p0_seed7' / 'config.yaml').read_text())
+    assert p0['features']['prediction_horizon'] == 0
     record = json.loads((tmp / 'runs' / 'sweep.json').read_text())
-    assert record['runs'] == 4 and record['jobs'] == 2 and record['wall_s'] > 0
+    assert record['runs'] == 5 and record['jobs'] == 2 and record['wall_s'] > 0
     assert record['complete'] and len(record['passes']) == 1
 
 
@@ -95,7 +101,7 @@ def test_second_invocation_skips_finished_runs(sweep):
     record = (tmp / 'runs' / 'sweep.json').read_text()
     again = run('scripts/experiments.py', str(spec), '--jobs', '2', '--first-port', '11611')
     assert again.returncode == 0, again.stdout + again.stderr
-    assert '4 finished before, 0 to do' in again.stdout
+    assert '5 finished before, 0 to do' in again.stdout
     assert ' start ' not in again.stdout
     assert (tmp / 'runs' / 'dqn_seed7' / 'episodes.csv').stat().st_mtime_ns == before
     assert (tmp / 'runs' / 'sweep.json').read_text() == record   # the working pass's record

@@ -54,7 +54,13 @@ groups:
      change: "default with epsilon x0.96 per episode"}
   - {name: two_updates_per_step, algo: study/two_updates_per_step, task: default,
      seeds: [100, 101, 102], change: "default with 2 gradient steps per tick instead of 1"}
-  - {name: noisy_initialpose, algo: ekf_dqn_p1, task: default_noisy_initialpose,
-     seeds: [100, 101, 102], change: "default, initial pose reported with a 0.05 m / 0.05 rad error"}
-  - {name: noisy_initialpose_dqn, algo: dqn, task: default_noisy_initialpose,
-     seeds: [100, 101, 102], change: "DQN, initial pose reported with a 0.05 m / 0.05 rad error"}
+  - {name: exact_initialpose, algo: ekf_dqn_p1, task: default_exact_initialpose,
+     seeds: [100, 101, 102], change: "start from truth: initialpose the exact start (the default before initialpose_noise)"}
+  - {name: exact_initialpose_dqn, algo: dqn, task: default_exact_initialpose,
+     seeds: [100, 101, 102], change: "DQN, start from truth (exact initialpose)"}
+  - {name: ekf_dqn_p0, algo: ekf_dqn_p0, task: default, seeds: [100, 101, 102],
+     change: "EKF-DQN(0): the EKF's filtered state, no prediction"}
+  - {name: ekf_dqn_p2, algo: ekf_dqn_p2, task: default, seeds: [100, 101, 102],
+     change: "EKF-DQN(2): the two-step-ahead prediction"}
+  - {name: ekf_dqn_p3, algo: ekf_dqn_p3, task: default, seeds: [100, 101, 102],
+     change: "EKF-DQN(3): the three-step-ahead prediction"}

@@ -92,10 +92,12 @@ if(CATKIN_ENABLE_TESTING)
   )
   # catkin_add_gtest links gtest without a main; googletest's own main is enough.
   target_link_libraries(test_ekf_core ekf_core yaml-cpp GTest::gtest_main)
+  target_include_directories(test_ekf_core PRIVATE ${catkin_INCLUDE_DIRS})
   # The arrival table both tick assemblers (this one and the learner's) are tested against.
   get_filename_component(_pkg_real "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   target_compile_definitions(test_ekf_core PRIVATE
-    LOCKSTEP_ARRIVALS="${_pkg_real}/../../tests/fixtures/lockstep_arrivals.yaml")
+    LOCKSTEP_ARRIVALS="${_pkg_real}/../../tests/fixtures/lockstep_arrivals.yaml"
+    WGS84_FIXTURE="${_pkg_real}/../../tests/fixtures/wgs84_enu.yaml")
   # The node's message checks, without roscore.
   catkin_add_gtest(test_ros_conversions test/test_ros_conversions.cpp src/node/ros_conversions.cpp)
   target_include_directories(test_ros_conversions PRIVATE include ${catkin_INCLUDE_DIRS})

@@ -98,7 +98,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_validate.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_compile_definitions(test_sim_core PRIVATE
-    EKF_DQN_WORLDS_DIR="${EKF_DQN_REPO_DIR}/config/worlds")
+    EKF_DQN_WORLDS_DIR="${EKF_DQN_REPO_DIR}/config/worlds"
+    WGS84_FIXTURE="${EKF_DQN_REPO_DIR}/tests/fixtures/wgs84_enu.yaml")
   # catkin_add_gtest links gtest without a main; googletest's own main is enough.
   target_link_libraries(test_sim_core sim_core GTest::gtest_main)
 

@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Simulator + EKF + safety node + learner in lockstep: two episodes, every topic of the
-contract carries data, and episodes.csv records the safety node's braking."""
+contract carries data, episodes.csv records the safety node's braking, and no ground truth
+reaches the learner, the EKF or the safety node (neither a ground-truth topic nor an exact
+initialpose)."""
+import math
 import os
 import shutil
 import sys
@@ -12,6 +15,8 @@ import unittest
 import rosgraph
 import rospy
 import rostest
+from geometry_msgs.msg import PoseWithCovarianceStamped
+from nav_msgs.msg import Odometry
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 from learner_process import finish, read_rows, start_learner  # noqa: E402
@@ -23,6 +28,20 @@ CONTRACT_TOPICS = ('/clock', 'gps/fix', 'imu/data', 'wheel_odom', 'sonar',
                    'ekf/prediction', 'nav/cmd_vel', 'cmd_vel', 'safety/status',
                    'learner/episode', 'tf', 'tf_static')
 EPISODES = 2
+# Topics that carry the simulator's truth, for logging and metrics only.
+GROUND_TRUTH = ('/ground_truth/odom', '/ground_truth/people')
+# What each node reads (docs/architecture.md); anything else is a new input to justify.
+# mission/status carries the reward's progress and the contact metrics as well as the tick
+# manifest: the learner takes its reward and episode state from it, the EKF and the safety
+# node only the manifest.
+INPUTS = {
+    '/learner': {'/clock', '/mission/status', '/gps/fix', '/imu/data', '/wheel_odom',
+                 '/initialpose', '/ekf/prediction', '/safety/status'},
+    '/ekf': {'/clock', '/mission/status', '/gps/fix', '/imu/data', '/wheel_odom',
+             '/initialpose', '/cmd_vel', '/tf', '/tf_static'},
+    '/safety': {'/clock', '/mission/status', '/camera/rgb/image_raw', '/camera/depth/image_raw',
+                '/sonar', '/nav/cmd_vel'},
+}
 
 
 class SafetyStack(unittest.TestCase):
@@ -34,16 +53,47 @@ class SafetyStack(unittest.TestCase):
         cls.lock = threading.Lock()
         cls.subs = [rospy.Subscriber(t, rospy.AnyMsg, cls.count, callback_args=t)
                     for t in CONTRACT_TOPICS]
+        cls.starts, cls.truth = {}, {}
+        # rospy shares one connection per topic, so these get the AnyMsg of the counters.
+        cls.subs += [
+            rospy.Subscriber('initialpose', rospy.AnyMsg, cls.keep,
+                             callback_args=(cls.starts, PoseWithCovarianceStamped)),
+            rospy.Subscriber('ground_truth/odom', rospy.AnyMsg, cls.keep,
+                             callback_args=(cls.truth, Odometry))]
+        cls.subscriptions = {}
+        cls.watching = True
+        watcher = threading.Thread(target=cls.watch_subscriptions, daemon=True)
+        watcher.start()
         cls.root = tempfile.mkdtemp(prefix='safety_stack_')
         proc = start_learner('learner', rospy.get_param('/learner_config'), cls.root, 'run',
                              safety=True)
         cls.code, cls.log = finish(proc, 200.0)
+        cls.watching = False
+        watcher.join()
         time.sleep(0.5)  # wall time: the simulator's clock stops with the learner
         cls.rows = read_rows(os.path.join(cls.root, 'run', 'episodes.csv'))
 
     @classmethod
     def tearDownClass(cls):
         shutil.rmtree(cls.root, ignore_errors=True)
+
+    @classmethod
+    def keep(cls, raw, args):
+        by_stamp, msg_type = args
+        msg = msg_type().deserialize(raw._buff)
+        with cls.lock:
+            by_stamp[msg.header.stamp.to_nsec()] = msg
+
+    @classmethod
+    def watch_subscriptions(cls):
+        """Every topic each node subscribes to while the learner runs (it is gone after)."""
+        master = rosgraph.Master('/safety_stack_watch')
+        while cls.watching:
+            _, subscribers, _ = master.getSystemState()
+            for topic, nodes in subscribers:
+                for node in nodes:
+                    cls.subscriptions.setdefault(node, set()).add(topic)
+            time.sleep(0.2)
 
     @classmethod
     def count(cls, _msg, topic):
@@ -65,6 +115,27 @@ class SafetyStack(unittest.TestCase):
         self.assertIn('/simulator', subscribers.get('/cmd_vel', []))
         self.assertEqual(sorted(n for n in subscribers.get('/nav/cmd_vel', [])
                                 if n != rospy.get_name()), ['/safety'])
+
+    def test_no_ground_truth_topic_reaches_learner_ekf_or_safety_node(self):
+        for node, allowed in INPUTS.items():
+            seen = self.subscriptions.get(node, set())
+            self.assertTrue(seen, '%s was never seen subscribing: %s' % (node, self.subscriptions))
+            self.assertFalse(seen & set(GROUND_TRUTH), (node, sorted(seen)))
+            self.assertLessEqual(seen, allowed, '%s reads %s beyond its documented inputs'
+                                 % (node, sorted(seen - allowed)))
+        # The check can fail: ground truth was there to be read.
+        self.assertTrue(self.truth)
+
+    def test_initialpose_is_not_the_true_start(self):
+        # One per episode, each stamped like the tick-0 ground truth it must not equal.
+        self.assertGreaterEqual(len(self.starts), EPISODES)
+        for stamp, start in self.starts.items():
+            truth = self.truth.get(stamp)
+            self.assertIsNotNone(truth, 'no ground truth stamped like initialpose %d' % stamp)
+            p, q = start.pose.pose.position, truth.pose.pose.position
+            error = math.hypot(p.x - q.x, p.y - q.y)
+            self.assertGreater(error, 0.0, 'initialpose at %d is the exact start' % stamp)
+            self.assertLess(error, 0.5)  # a 0.05 m sigma, not a wrong pose
 
     def test_episodes_record_braking(self):
         for row in self.rows:

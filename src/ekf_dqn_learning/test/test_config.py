@@ -45,7 +45,8 @@ def _without_state_source(config):
 
 def test_default_dqn_and_ekf_dqn_differ_only_in_the_state_source():
     dqn = load_config(os.path.join(CONFIG_DIR, 'dqn.yaml'))
-    for name, horizon in (('ekf_dqn_p1.yaml', 1), ('ekf_dqn_p2.yaml', 2)):
+    for name, horizon in (('ekf_dqn_p0.yaml', 0), ('ekf_dqn_p1.yaml', 1), ('ekf_dqn_p2.yaml', 2),
+                          ('ekf_dqn_p3.yaml', 3)):
         ekf = load_config(os.path.join(CONFIG_DIR, name))
         assert ekf['features']['source'] == 'ekf_prediction'
         assert ekf['features']['prediction_horizon'] == horizon

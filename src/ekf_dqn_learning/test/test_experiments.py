@@ -25,8 +25,9 @@ def test_shipped_specs_load_and_keep_study_and_report_seeds_apart():
     report_seeds = {s for g in report.groups for s in g.seeds}
     assert report_seeds == {0, 1, 2, 3, 4}
     assert min(study_seeds) >= 100
-    assert {g.name for g in report.groups} == {'qlearning', 'dqn', 'ekf_dqn_p1', 'ekf_dqn_p2'}
-    assert len(report.jobs()) == 20 and len(report.jobs(['dqn'])) == 5
+    assert {g.name for g in report.groups} == {'qlearning', 'dqn', 'ekf_dqn_p0', 'ekf_dqn_p1',
+                                               'ekf_dqn_p2'}
+    assert len(report.jobs()) == 25 and len(report.jobs(['dqn'])) == 5
     paper = load_spec(os.path.join(REPO, 'config', 'experiments', 'reproduce_paper.yaml'), REPO)
     assert [g.name for g in paper.groups] == [g.name for g in report.groups][:3]
     assert all(g.algo.startswith('paper/') and g.task == 'paper' for g in paper.groups)

@@ -33,6 +33,18 @@ def test_ekf_source_uses_the_p_step_prediction(horizon, expected):
     np.testing.assert_allclose(features.extract(observation()), expected, rtol=1e-6)
 
 
+def test_horizon_zero_uses_the_filtered_state_not_a_prediction():
+    features = FeatureExtractor(source='ekf_prediction', prediction_horizon=0, normalise=False,
+                                heading=True)
+    filtered = PredictedState(0, 1.9, -1.1, 0.0, 0.29, 0.19)
+    np.testing.assert_allclose(features.extract(observation(filtered=filtered)),
+                               [1.9, -1.1, 0.29, 0.19, 0.0, 1.0], rtol=1e-6, atol=1e-7)
+    with pytest.raises(ObservationError, match='filtered state'):
+        features.extract(observation())
+    with pytest.raises(ValueError, match='>= 0'):
+        FeatureExtractor(source='ekf_prediction', prediction_horizon=-1)
+
+
 def test_missing_or_misordered_prediction_is_an_error():
     features = FeatureExtractor(source='ekf_prediction', prediction_horizon=2)
     with pytest.raises(ObservationError, match='at least 2'):

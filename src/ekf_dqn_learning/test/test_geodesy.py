@@ -64,3 +64,24 @@ def test_enu_round_trip_over_a_room():
         lat, lon, alt = frame.to_geodetic(east, north, 0.0)
         back = frame.from_geodetic(lat, lon, alt)
         assert back == pytest.approx((east, north, 0.0), abs=1e-6)
+
+
+def test_the_committed_wgs84_fixture_is_what_proj_gives_today():
+    # The C++ nodes are tested against this file (tests/fixtures/wgs84_enu.yaml): it must be
+    # exactly what scripts/make_geodesy_fixture.py writes with this geodesy.
+    import importlib.util
+    import os
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..')
+    spec = importlib.util.spec_from_file_location(
+        'make_geodesy_fixture', os.path.join(root, 'scripts', 'make_geodesy_fixture.py'))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    with open(module.OUT) as stream:
+        assert stream.read() == module.text()
+
+
+def test_enu_round_trip_over_ten_kilometres_to_a_micrometre():
+    frame = EnuFrame(40.4168, -3.7038, 650.0)
+    for east, north, up in [(5000.0, -5000.0, 120.0), (-5000.0, 5000.0, -50.0), (3.2, 1.1, 0.5)]:
+        back = frame.from_geodetic(*frame.to_geodetic(east, north, up))
+        assert back == pytest.approx((east, north, up), abs=1e-6)

@@ -6,6 +6,7 @@ import pytest
 from ekf_dqn_learning.config import load_config, resolve
 from ekf_dqn_learning.errors import ConfigError, ParamError
 from ekf_dqn_learning.node_params import (UNSET, check_actions, check_prediction_horizon,
+                                          ekf_state_topic,
                                           read_params)
 
 ROOT = os.path.join(os.path.dirname(__file__), '..', '..', '..')
@@ -107,3 +108,15 @@ def test_a_prediction_horizon_beyond_the_ekfs_is_caught():
     check_prediction_horizon(resolve({}), 'dqn.yaml', 1, '/ekf/prediction/horizon')
     with pytest.raises(ParamError, match='integer'):
         check_prediction_horizon(config, 'p3.yaml', '2', '/ekf/prediction/horizon')
+
+
+def test_the_state_source_decides_which_ekf_topic_the_learner_waits_for():
+    def config(source, horizon):
+        return resolve({'algorithm': 'ekf_dqn' if source == 'ekf_prediction' else 'dqn',
+                        'features': {'source': source, 'prediction_horizon': horizon}})
+    assert ekf_state_topic(config('measured', 1)) is None
+    assert ekf_state_topic(config('ekf_prediction', 0)) == 'ekf/odom'
+    assert ekf_state_topic(config('ekf_prediction', 1)) == 'ekf/prediction'
+    assert ekf_state_topic(config('ekf_prediction', 3)) == 'ekf/prediction'
+    # p = 0 needs no prediction at all, whatever the EKF's horizon.
+    check_prediction_horizon(config('ekf_prediction', 0), 'p0.yaml', 1, '/ekf/prediction/horizon')

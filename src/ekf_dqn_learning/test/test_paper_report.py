@@ -1,6 +1,9 @@
 """Table 2, the EKF-DQN vs DQN comparison, the paper's t-test, bootstrap and the study table."""
 
+import dataclasses
 import math
+import os
+import shutil
 
 import numpy as np
 import pytest
@@ -124,12 +127,12 @@ def test_table2_markdown_values(sweep):
     assert header[4:6] == ['EKF-DQN s_{k+1} (ours)', 'EKF-DQN s_{k+1} (paper)']
     reward1 = _row(text, '1', 'Reward average')
     assert reward1[2:] == ['%.2f' % np.mean(RETURNS['dqn'][0]), '4.18', '5.00', '5.51',
-                           '3.00', '5.66']
+                           '3.00', '5.66', 'missing', '—']  # no EKF-DQN(0) here or in the paper
     success2 = _row(text, '2', 'Success rate')
-    assert success2[2:] == ['10.00 %', '5.33 %', '30.00 %', '32.66 %', '22.50 %', '9.33 %']
+    assert success2[2:8] == ['10.00 %', '5.33 %', '30.00 %', '32.66 %', '22.50 %', '9.33 %']
     reward3 = _row(text, '3', 'Reward average')
     assert reward3[6] == 'missing' and reward3[7] == '6.26'
-    assert _row(text, '4', 'Reward average')[2::2] == ['—', '—', '—']
+    assert _row(text, '4', 'Reward average')[2::2] == ['—', '—', '—', 'missing']
     final_success = _row(text, 'Final', 'Success rate')
     assert final_success[2] == '%.2f %%' % np.mean(success_pct('dqn'))
     assert final_success[3] == '8.40 %'
@@ -147,7 +150,7 @@ def test_table2_markdown_values(sweep):
 def test_table2_with_group_absent_from_spec(sweep):
     sweep.groups = [g for g in sweep.groups if g.name != 'ekf_dqn_p2']
     text = table2_markdown(sweep)
-    assert _row(text, '1', 'Reward average')[6:] == ['missing', '5.66']
+    assert _row(text, '1', 'Reward average')[6:8] == ['missing', '5.66']
     assert 'ekf_dqn_p2: missing (no such group in the spec)' in text
     assert table2_data(sweep)['ekf_dqn_p2']['in_spec'] is False
 
@@ -156,11 +159,16 @@ def test_table2_with_group_absent_from_spec(sweep):
 
 def test_comparison_t_tests_match_scipy(sweep):
     data = comparison_data(sweep, n_resamples=1000)
-    tests = {(t['treatment'], t['metric']): t for t in data['tests']}
+    tests = {(t['treatment'], t['baseline'], t['metric']): t for t in data['tests']}
+    # Every pair is tested, EKF-DQN(p) against the filter alone too (absent here: skipped).
+    assert [(t['treatment'], t['baseline']) for t in data['tests'][::2]] == [
+        ('ekf_dqn_p1', 'dqn'), ('ekf_dqn_p2', 'dqn'), ('ekf_dqn_p0', 'dqn'),
+        ('ekf_dqn_p1', 'ekf_dqn_p0'), ('ekf_dqn_p2', 'ekf_dqn_p0')]
+    assert tests[('ekf_dqn_p1', 'ekf_dqn_p0', 'success_rate')]['skipped']
     for treatment in ('ekf_dqn_p1', 'ekf_dqn_p2'):
         for metric, values in (('success_rate', success_pct), ('reward_average', reward_avg)):
             a, b = values(treatment), values('dqn')
-            entry = tests[(treatment, metric)]
+            entry = tests[(treatment, 'dqn', metric)]
             assert entry['n_treatment'] == len(a) and entry['n_baseline'] == 3
             for name, equal_var in (('student', True), ('welch', False)):
                 two = scipy_stats.ttest_ind(a, b, equal_var=equal_var)
@@ -194,6 +202,23 @@ def test_comparison_markdown_sections(sweep):
     assert "Student's two-sample t-test" in text and 'reward average' in text
     assert 't = -3.3395, p = 0.01024' in text
     assert 'ekf_dqn_p2: seed 2 missing' in text
+
+
+def test_comparison_against_the_filter_alone(sweep):
+    # EKF-DQN(0)'s runs: copies of the DQN group's run folders under the group's name.
+    dqn = [g for g in sweep.groups if g.name == 'dqn'][0]
+    sweep.groups.append(dataclasses.replace(dqn, name='ekf_dqn_p0', label='EKF-DQN(0)'))
+    for seed in dqn.seeds:
+        shutil.copytree(os.path.join(sweep.runs_root, 'dqn_seed%d' % seed),
+                        os.path.join(sweep.runs_root, 'ekf_dqn_p0_seed%d' % seed))
+    data = comparison_data(sweep, pairs=(('ekf_dqn_p1', 'ekf_dqn_p0'),), n_resamples=500)
+    assert list(data['groups']) == ['ekf_dqn_p0', 'ekf_dqn_p1']
+    entry = data['tests'][0]
+    a, b = success_pct('ekf_dqn_p1'), success_pct('dqn')
+    assert entry['baseline'] == 'ekf_dqn_p0' and entry['n_baseline'] == len(b)
+    assert entry['student']['t'] == pytest.approx(scipy_stats.ttest_ind(a, b).statistic)
+    text = comparison_markdown(sweep, pairs=(('ekf_dqn_p1', 'ekf_dqn_p0'),), n_resamples=500)
+    assert '| EKF-DQN s_{k+1} vs EKF-DQN(0) | success rate' in text
 
 
 # ------------------------------------------------------------------ study table

@@ -1,3 +1,4 @@
+#include <ekf_dqn_common/wgs84_fixture.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,6 +50,27 @@ TEST(Gps, WgsRoundTripAndNoiseStatistics) {
   EXPECT_NEAR(stats(n).mean, -2.0, 0.01);
   EXPECT_NEAR(stats(e).sd, 0.25, 0.01);
   EXPECT_NEAR(stats(n).sd, 0.25, 0.01);
+}
+
+// The fixes the simulator makes (ENU -> WGS84) and its inverse agree with PROJ's (the
+// learner's) to a millimetre over the track and over a 10 km square.
+TEST(Gps, Wgs84ConversionsAgreeWithProj) {
+  const auto f = ekf_dqn_common::loadWgs84Fixture(WGS84_FIXTURE);
+  const auto& d = f.datum;
+  ASSERT_GT(f.points.size(), 1000u);
+  double worst_enu = 0.0, worst_fix = 0.0;
+  for (const auto& p : f.points) {
+    double e, n, u;
+    wgs84ToEnu(p[0], p[1], p[2], d[0], d[1], d[2], e, n, u);
+    worst_enu = std::max(worst_enu, std::hypot(std::hypot(e - p[3], n - p[4]), u - p[5]));
+    double lat, lon, alt;
+    enuToWgs84(p[3], p[4], p[5], d[0], d[1], d[2], lat, lon, alt);
+    // Degrees to metres: a degree of latitude is ~111 km, of longitude here ~85 km.
+    const double north = (lat - p[0]) * 111e3, east = (lon - p[1]) * 85e3;
+    worst_fix = std::max(worst_fix, std::hypot(std::hypot(east, north), alt - p[2]));
+  }
+  EXPECT_LT(worst_enu, f.tolerance_m);
+  EXPECT_LT(worst_fix, f.tolerance_m);
 }
 
 TEST(Gps, BiasAndDropout) {

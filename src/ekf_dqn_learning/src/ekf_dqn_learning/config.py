@@ -128,7 +128,6 @@ _CHOICES = {
 # Keys whose value must be a strictly positive number.
 _POSITIVE = (
     'run.episodes', 'run.checkpoint_every', 'run.keep_checkpoint_every',
-    'features.prediction_horizon',
     'features.position_scale', 'features.speed_scale', 'features.omega_scale',
     'features.num_targets', 'features.sonar_count', 'features.sonar_max_range',
     'robot.wheel_radius', 'robot.wheel_separation', 'dqn.learning_rate', 'dqn.batch_size',
@@ -136,6 +135,8 @@ _POSITIVE = (
     'dqn.huber_delta', 'epsilon.linear_episodes',
 )
 _NON_NEGATIVE = (
+    # 0: the EKF's filtered state (EKF-DQN(0)); p >= 1: its p-step-ahead prediction.
+    'features.prediction_horizon',
     'run.seed', 'run.eval_episodes', 'dqn.learning_starts', 'dqn.updates_per_episode',
     'dqn.grad_clip_norm', 'reward.collision_penalty', 'reward.target_bonus',
 )

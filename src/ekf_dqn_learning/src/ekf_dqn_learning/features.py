@@ -4,7 +4,8 @@ DQN and Q-learning use the measured state s_k = [x, y, v_L, omega] (Eq. 11: GPS 
 map ENU, odometry v, IMU omega). EKF-DQN(p) uses the EKF's prediction s_hat_{k+p|k} made at
 tick k instead, so the replay memory holds (s_hat_{k+p|k}, a_k, r, s_hat_{k+1+p|k+1}, done):
 for p = 1 exactly Algorithm 1's (s_{k+1}, a, s_{k+2}, done), with Eq. 12's target
-R + gamma max_a Q(s_{k+p}, a).
+R + gamma max_a Q(s_{k+p}, a). p = 0 is the EKF's filtered state s_hat_{k|k} (ekf/odom):
+the same filter without its prediction, to tell what the predictions add.
 """
 
 import math
@@ -29,6 +30,8 @@ class FeatureExtractor:
             raise ValueError('unknown feature source %r' % (source,))
         self.source = source
         self.prediction_horizon = int(prediction_horizon)
+        if self.prediction_horizon < 0:
+            raise ValueError('prediction_horizon must be >= 0, got %d' % self.prediction_horizon)
         self.normalise = bool(normalise)
         # Without normalisation the vector is in physical units (map metres, m/s, rad/s);
         # normalised inputs keep the MLP's first layer well conditioned whatever the room.
@@ -87,6 +90,13 @@ class FeatureExtractor:
         """(x, y, yaw, v, omega) of the configured source, in physical units."""
         if self.source == MEASURED:
             return obs.gps_x, obs.gps_y, obs.yaw, obs.odom_v, obs.imu_omega
+        if self.prediction_horizon == 0:
+            if obs.filtered is None:
+                raise ObservationError(
+                    'features.source ekf_prediction with prediction_horizon 0 needs the EKF\'s '
+                    'filtered state (ekf/odom) at t=%.3f, got none' % obs.stamp)
+            f = obs.filtered
+            return f.x, f.y, f.yaw, f.v, f.omega
         index = self.prediction_horizon - 1
         if len(obs.predictions) <= index:
             raise ObservationError(

@@ -176,6 +176,14 @@ def check_actions(config, source, max_wheel_speed):
                                   % (wheel, speed, max_wheel_speed), key='actions[%d]' % i)
 
 
+def ekf_state_topic(config):
+    """The EKF output a config's state is made of: `ekf/prediction` for EKF-DQN(p >= 1),
+    `ekf/odom` (the filtered state at t_k) for EKF-DQN(0), None for the measured state."""
+    if config['features']['source'] != 'ekf_prediction':
+        return None
+    return 'ekf/odom' if config['features']['prediction_horizon'] == 0 else 'ekf/prediction'
+
+
 def check_prediction_horizon(config, source, ekf_horizon, ekf_param):
     """features.prediction_horizon within what the EKF publishes (its `prediction/horizon`
     parameter), known before the first episode instead of failing at its first tick."""

@@ -62,6 +62,8 @@ class Observation:
     yaw: heading used only by the optional heading feature (e.g. from ekf/odom).
     predictions: the EKF's states for horizons 1..P made at tick k (ekf/prediction),
     predictions[i].horizon == i + 1; empty when the algorithm does not need them.
+    filtered: the EKF's filtered state at t_k (ekf/odom) as a horizon-0 PredictedState, for
+    EKF-DQN(0); None when the algorithm does not need it.
     """
 
     stamp: float                      # s, sim time t_k
@@ -73,6 +75,7 @@ class Observation:
     yaw: float = 0.0
     sonar_ranges: Optional[Tuple[float, ...]] = None  # m, the 16 P3-DX sonars in ring order
     predictions: List[PredictedState] = field(default_factory=list)
+    filtered: Optional[PredictedState] = None
     # The safety node replaced the command applied over the tick that ended at t_k by a
     # zero command (always False without a safety node).
     safety_braked: bool = False

@@ -12,7 +12,7 @@ import os
 
 import numpy as np
 
-from .run_results import (BASELINE, MA20_THRESHOLD, TABLE2_GROUPS, TREATMENTS,
+from .run_results import (BASELINE, COMPARISONS, MA20_THRESHOLD, TABLE2_GROUPS,
                           load_group_results, load_results)
 from .stats import (PAPER_P, PAPER_T, PAPER_T_TEST_DESCRIPTION, PAPER_TABLE2, bootstrap_ci,
                     bootstrap_diff_ci, mean_ci95, paper_t_test, paper_t_test_candidates,
@@ -202,10 +202,11 @@ def compare(treatment, baseline, n_resamples=10000, seed=0):
     return out
 
 
-def comparison_data(spec, baseline=BASELINE, treatments=TREATMENTS, n_resamples=10000,
-                    seed=0, threshold=MA20_THRESHOLD):
-    """EKF-DQN vs DQN from our runs, as a JSON-ready dict (see comparison_markdown)."""
-    names = (baseline,) + tuple(treatments)
+def comparison_data(spec, pairs=COMPARISONS, n_resamples=10000, seed=0,
+                    threshold=MA20_THRESHOLD):
+    """Each (treatment, baseline) pair from our runs, as a JSON-ready dict (see
+    comparison_markdown); groups in the order they first appear in the pairs."""
+    names = tuple(dict.fromkeys(n for pair in pairs for n in (pair[1], pair[0])))
     results = load_results(spec, names, threshold)
     groups = {}
     for name in names:
@@ -224,9 +225,8 @@ def comparison_data(spec, baseline=BASELINE, treatments=TREATMENTS, n_resamples=
             'greedy_success_per_seed': {str(r.seed): r.greedy_success_rate for r in res.runs},
             'missing': [m.to_dict() for m in res.missing]}
     tests = []
-    base = results[baseline]
-    for name in treatments:
-        res = results[name]
+    for name, baseline in pairs:
+        res, base = results[name], results[baseline]
         for metric, _ in METRICS:
             entry = {'treatment': name, 'baseline': baseline, 'metric': metric}
             if res is None or base is None:
@@ -237,6 +237,7 @@ def comparison_data(spec, baseline=BASELINE, treatments=TREATMENTS, n_resamples=
             tests.append(entry)
     paper = paper_t_test()
     ours = None
+    base = results.get(BASELINE)
     if base is not None and results.get('ekf_dqn_p1') is not None:
         a, b = base.values('reward_average'), results['ekf_dqn_p1'].values('reward_average')
         if len(a) >= 2 and len(b) >= 2:
@@ -249,11 +250,12 @@ def comparison_data(spec, baseline=BASELINE, treatments=TREATMENTS, n_resamples=
                              'candidates': paper_t_test_candidates()[:5]}}
 
 
-def comparison_markdown(spec, baseline=BASELINE, treatments=TREATMENTS, n_resamples=10000,
-                        seed=0, threshold=MA20_THRESHOLD):
-    """EKF-DQN (p1, p2) vs DQN on our runs: t-tests, bootstrap intervals, episodes to
-    MA20 >= threshold, greedy success; then the paper's own test recomputed."""
-    data = comparison_data(spec, baseline, treatments, n_resamples, seed, threshold)
+def comparison_markdown(spec, pairs=COMPARISONS, n_resamples=10000, seed=0,
+                        threshold=MA20_THRESHOLD):
+    """Each (treatment, baseline) pair on our runs (EKF-DQN(1), (2) vs DQN, EKF-DQN(p) vs
+    EKF-DQN(0)): t-tests, bootstrap intervals, episodes to MA20 >= threshold, greedy
+    success; then the paper's own test recomputed."""
+    data = comparison_data(spec, pairs, n_resamples, seed, threshold)
     groups = data['groups']
     lines = ['### Per group (finished runs)', '']
     rows = []
@@ -271,8 +273,9 @@ def comparison_markdown(spec, baseline=BASELINE, treatments=TREATMENTS, n_resamp
                          'bootstrap 95 % CI', 'Reward average (mean ± 95 % t-CI)',
                          'bootstrap 95 % CI', 'Greedy success % (mean ± 95 % t-CI)'], rows))
     lines += ['', '### t-tests and the difference of means', '',
-              't > 0 when EKF-DQN is higher (the paper puts DQN first, so its t is negative). '
-              'One-sided p: alternative "EKF-DQN > DQN". Δ: EKF-DQN mean minus DQN mean, with '
+              't > 0 when the first group of a comparison is higher (the paper puts DQN first, '
+              'so its t is negative). One-sided p: alternative "first > second". Δ: the first '
+              'group\'s mean minus the second\'s, with '
               'a %d-resample percentile bootstrap 95 %% interval (seed %d). With 5 runs a '
               'group, percentile bootstrap intervals are narrower than their nominal 95 %% '
               '(they ignore the small-sample t correction): read them as approximate, the '

@@ -3,8 +3,8 @@ A sweep (experiments.py) leaves one folder per (group, seed); this module turns 
 one (summary.json status 'completed') into a RunResult (Table 2's training metrics, the first
 episode with MA20 >= MA20_THRESHOLD, the greedy evaluation), each other one into a MissingRun
 saying why it does not count, and collects them per spec group (GroupResults); it also names
-the groups the reports compare (TABLE2_GROUPS, BASELINE, TREATMENTS). Units: success rates in
-% (0..100), returns in the reward's units, episodes 1-based. ROS-free.
+the groups the reports compare (TABLE2_GROUPS, BASELINE, TREATMENTS, COMPARISONS). Units:
+success rates in % (0..100), returns in the reward's units, episodes 1-based. ROS-free.
 """
 
 import csv
@@ -19,9 +19,14 @@ from .experiments import Group, read_json
 from .metrics import MOVING_AVERAGE_WINDOW, moving_average
 
 MA20_THRESHOLD = 7.0
-TABLE2_GROUPS = ('dqn', 'ekf_dqn_p1', 'ekf_dqn_p2')
+# The paper's three columns, then EKF-DQN(0) (not in the paper).
+TABLE2_GROUPS = ('dqn', 'ekf_dqn_p1', 'ekf_dqn_p2', 'ekf_dqn_p0')
 BASELINE = 'dqn'
 TREATMENTS = ('ekf_dqn_p1', 'ekf_dqn_p2')
+# (treatment, baseline) pairs the report tests: the paper's EKF-DQN vs DQN, then what the
+# predictions add over the filter alone (EKF-DQN(p) vs EKF-DQN(0)) and the filter over DQN.
+COMPARISONS = (('ekf_dqn_p1', 'dqn'), ('ekf_dqn_p2', 'dqn'), ('ekf_dqn_p0', 'dqn'),
+               ('ekf_dqn_p1', 'ekf_dqn_p0'), ('ekf_dqn_p2', 'ekf_dqn_p0'))
 
 
 @dataclass

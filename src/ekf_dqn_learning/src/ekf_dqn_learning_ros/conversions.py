@@ -38,9 +38,17 @@ def predicted_states(prediction):
             for s in prediction.states]
 
 
-def observation(tick, gps_xy, v, omega, yaw, sonar=None, prediction=None):
+def filtered_state(odom):
+    """The EKF's filtered state at t_k (nav_msgs/Odometry on ekf/odom) as horizon 0."""
+    return PredictedState(horizon=0, x=odom.pose.pose.position.x, y=odom.pose.pose.position.y,
+                          yaw=yaw_of(odom.pose.pose.orientation), v=odom.twist.twist.linear.x,
+                          omega=odom.twist.twist.angular.z)
+
+
+def observation(tick, gps_xy, v, omega, yaw, sonar=None, prediction=None, filtered=None):
     """Builds tick k's Observation; `gps_xy` is the latest fix in map ENU (held between fixes)."""
     return Observation(
         stamp=tick.stamp_ns * 1e-9, gps_x=gps_xy[0], gps_y=gps_xy[1], odom_v=v, imu_omega=omega,
         mission=mission_state(tick.status), yaw=yaw, sonar_ranges=sonar,
-        predictions=predicted_states(prediction) if prediction is not None else [])
+        predictions=predicted_states(prediction) if prediction is not None else [],
+        filtered=filtered_state(filtered) if filtered is not None else None)

@@ -78,7 +78,7 @@ class LearnerNode:
         self.env = LockstepEnv(
             ActionSet.from_config(self.config), self.config['features']['gps_datum'],
             RewardFunction.from_config(self.config),
-            need_prediction=self.config['features']['source'] == 'ekf_prediction',
+            ekf_topic=node_params.ekf_state_topic(self.config),
             need_sonar=self.config['features']['sonar'],
             randomize_start=randomize_start, step_timeout=params['step_timeout'],
             connect_timeout=params['connect_timeout'], safety=params['safety'])

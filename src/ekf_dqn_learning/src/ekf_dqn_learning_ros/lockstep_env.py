@@ -33,6 +33,7 @@ from . import conversions
 
 GPS, IMU, ODOM, START, SONAR = 'gps/fix', 'imu/data', 'wheel_odom', 'initialpose', 'sonar'
 PREDICTION = 'ekf/prediction'
+FILTERED = 'ekf/odom'  # the EKF's filtered state at t_k, for EKF-DQN(0)
 SAFETY_STATUS = 'safety/status'
 PING_TIMEOUT = 1.0  # wall s a node's XML-RPC API has to answer when a tick is overdue
 
@@ -62,7 +63,7 @@ class SimulatorLost(RuntimeError):
 
 class LockstepEnv(MissionEnv):
 
-    def __init__(self, actions, datum, reward_fn, need_prediction, need_sonar=False,
+    def __init__(self, actions, datum, reward_fn, ekf_topic=None, need_sonar=False,
                  randomize_start=False, step_timeout=5.0, connect_timeout=30.0,
                  reset_attempts=3, safety=False):
         super().__init__(reward_fn)
@@ -72,8 +73,11 @@ class LockstepEnv(MissionEnv):
         self.step_timeout = step_timeout
         self.connect_timeout = connect_timeout
         self.reset_attempts = reset_attempts
-        self.need_prediction = need_prediction
-        required = [PREDICTION] if need_prediction else []
+        # The EKF's output the state is made of (PREDICTION or FILTERED), None for DQN.
+        if ekf_topic not in (None, PREDICTION, FILTERED):
+            raise ValueError('ekf_topic must be None, %r or %r' % (PREDICTION, FILTERED))
+        self.ekf_topic = ekf_topic
+        required = [ekf_topic] if ekf_topic else []
         used = [GPS, IMU, ODOM, START] + ([SONAR] if need_sonar else [])
         self._assembler = SharedTickAssembler(used, required)
         self._stamp_ns = None
@@ -88,8 +92,10 @@ class LockstepEnv(MissionEnv):
                       self._subscribe(START, PoseWithCovarianceStamped),
                       rospy.Subscriber(STATUS_TOPIC, MissionStatus, self._on_status,
                                        queue_size=100, tcp_nodelay=True)]
-        if need_prediction:
+        if ekf_topic == PREDICTION:
             self._subs.append(self._subscribe(PREDICTION, StatePrediction))
+        elif ekf_topic == FILTERED:
+            self._subs.append(self._subscribe(FILTERED, Odometry))
         if need_sonar:
             self._subs.append(self._subscribe(SONAR, PointCloud2))
         self.safety = safety
@@ -271,8 +277,8 @@ class LockstepEnv(MissionEnv):
         """What the master and the nodes themselves say about the simulator (and the EKF,
         for EKF-DQN), now that a tick is overdue."""
         roles = [('simulator_node', STATUS_TOPIC)]
-        if self.need_prediction:
-            roles.append(('ekf_node', PREDICTION))
+        if self.ekf_topic:
+            roles.append(('ekf_node', self.ekf_topic))
         me = rospy.get_name()
         master = rosgraph.Master(me)
         try:
@@ -332,4 +338,4 @@ class LockstepEnv(MissionEnv):
         return conversions.observation(
             tick, self._gps_xy, v, omega, yaw,
             sonar=conversions.sonar_ranges(sonar) if sonar is not None else None,
-            prediction=msgs.get(PREDICTION))
+            prediction=msgs.get(PREDICTION), filtered=msgs.get(FILTERED))

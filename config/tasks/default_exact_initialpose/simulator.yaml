@@ -1,5 +1,5 @@
-# Study task: "default" with initialpose = the start plus a N(0, 0.05 m / 0.05 rad) error
-# (config/sim.yaml start_sigma_*) instead of the exact start the simulator reports by default.
+# Study task: "default" with initialpose = the exact start pose (ground truth), as every run
+# was before initialpose_noise became the default: the study's "start from truth" rows.
 control_period: 0.5
 substeps: 25
 max_steps: 150
@@ -9,4 +9,4 @@ imu: {rate: 2.0}
 wheel_odom: {rate: 2.0}
 sonar: {rate: 2.0}
 camera: {rate: 2.0}
-initialpose_noise: true
+initialpose_noise: false
