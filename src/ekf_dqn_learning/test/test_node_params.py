@@ -107,3 +107,24 @@ def test_a_prediction_horizon_beyond_the_ekfs_is_caught():
     check_prediction_horizon(resolve({}), 'dqn.yaml', 1, '/ekf/prediction/horizon')
     with pytest.raises(ParamError, match='integer'):
         check_prediction_horizon(config, 'p3.yaml', '2', '/ekf/prediction/horizon')
+
+
+def demo_params(**params):
+    def get(name):
+        return params[name]
+    return read_params(get, list(names_of(params)))
+
+
+def test_demo_mode_takes_a_policy_and_a_duration_instead_of_a_config():
+    values = demo_params(mode='demo', policy='p.pt', duration=20, run_name='demo',
+                         robot=ROBOT, datum=DATUM, safety=True)
+    assert values['policy'] == 'p.pt' and values['duration'] == 20.0
+    assert values['config'] is UNSET
+    with pytest.raises(ParamError, match='~policy: required in mode demo'):
+        demo_params(mode='demo')
+    with pytest.raises(ParamError, match='~config .*not used in mode demo'):
+        demo_params(mode='demo', policy='p.pt', config='dqn.yaml')
+    with pytest.raises(ParamError, match='~duration: must be >= 0'):
+        demo_params(mode='demo', policy='p.pt', duration=-1.0)
+    with pytest.raises(ParamError, match='~config .*required'):
+        demo_params(mode='train')

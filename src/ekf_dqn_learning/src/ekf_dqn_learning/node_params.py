@@ -18,7 +18,7 @@ LAUNCH_ARGS = {
     'runs_root': 'runs_root', 'resume': 'resume', 'overwrite': 'overwrite', 'mode': 'mode',
     'checkpoint': 'checkpoint', 'safety': 'safety',
 }
-MODES = ('train', 'evaluate')
+MODES = ('train', 'evaluate', 'demo')
 DATUM_KEYS = ('latitude', 'longitude', 'altitude')
 # config/robot.yaml, loaded whole as ~robot; the learner uses the first three.
 ROBOT_KEYS = ('wheel_radius', 'wheel_separation', 'max_wheel_speed', 'length', 'width',
@@ -42,6 +42,10 @@ PARAMS = {
     'resume': ('bool', False, None),
     'overwrite': ('bool', False, None),
     'checkpoint': ('str', '', None),
+    # mode demo (launch/demo.launch, make demo): the policy driven and for how long.
+    'policy': ('str', '', None),
+    'duration': ('number', 0.0, lambda v: None if v >= 0 else
+                 'must be >= 0 (sim seconds; 0: until stopped)'),
     'run_name': ('str', '', lambda v: None if '/' not in v and v not in ('.', '..') else
                  'must be a folder name, not a path (runs_root picks the parent)'),
     'runs_root': ('str', 'runs', lambda v: None if v else 'must not be empty'),
@@ -93,8 +97,6 @@ def read_params(get, names):
         try:
             value = get(name)
         except KeyError:
-            if default is UNSET and name == 'config':
-                raise ParamError(label(name), 'required (the learner config file)') from None
             values[name] = default
             continue
         value = _typed(name, kind, value)
@@ -102,6 +104,16 @@ def read_params(get, names):
         if message:
             raise ParamError(label(name), '%s, got %r' % (message, value))
         values[name] = value
+    if values['mode'] == 'demo':
+        # A policy drives with the config it was trained with, which its file holds.
+        if values['config'] is not UNSET:
+            raise ParamError(label('config'), 'not used in mode demo (the policy file holds '
+                             'the config it was trained with); leave it unset')
+        if not values['policy']:
+            raise ParamError('~policy', 'required in mode demo (a policy file or a run\'s '
+                             'checkpoint, e.g. runs/NAME/checkpoints/final.pt)')
+    elif values['config'] is UNSET:
+        raise ParamError(label('config'), 'required (the learner config file)')
     if values['datum'] is not UNSET:
         values['datum'] = _datum(values['datum'])
     if values['robot'] is not UNSET:

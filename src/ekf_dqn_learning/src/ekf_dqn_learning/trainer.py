@@ -381,6 +381,80 @@ class Trainer:
         except (KeyError, ValueError, RuntimeError) as exc:
             raise CheckpointError(checkpoint, 'does not fit this config: %s' % exc) from None
 
+    # --------------------------------------------------------------------- demo
+
+    def drive(self, agent, duration=0.0, episodes=0, policy_path=None):
+        """The demo: greedy episodes with a trained `agent` (epsilon 0, nothing stored,
+        nothing learnt) until `episodes` episodes (0: no limit), or the end of the first
+        episode that finishes once `duration` sim seconds have been driven (0: no limit), or
+        a stop (Ctrl-C, SIGTERM, request_stop(): the episode in progress is dropped). Rows go
+        to episodes.csv (and `on_episode`) as episodes finish, so the run report reads a
+        demo folder like a training one; summary.json says `mode: demo`. Returns a
+        TrainResult ('completed' or 'interrupted'; no checkpoint).
+
+        A demo writes only into a folder that is new or holds an earlier demo (replaced): a
+        training run's folder is refused (LearnerError), its checkpoints stay."""
+        self._prepare_demo_folder()
+        self._stop_requested = False
+        self.agent = agent
+        self.metrics = RunMetrics()
+        self._policy_path = policy_path
+        driven = 0.0
+        status = 'completed'
+        previous_handler = self._install_sigterm_handler()
+        try:
+            episode = 0
+            while not episodes or episode < episodes:
+                if duration and driven >= duration:
+                    break
+                record = self._run_episode(episode, learn=False)
+                driven += record.sim_s
+                self.metrics.add(record)
+                self.run.episodes.append(record)
+                LOG.info('demo episode %d: return %.3f, %s, targets %d, steps %d, braked ticks '
+                         '%d; %.1f s driven', record.episode + 1, record.episode_return,
+                         _termination(record), record.targets_reached, record.steps,
+                         record.safety_braked_ticks, driven)
+                if self.on_episode is not None:
+                    self.on_episode(record, self.metrics)
+                episode += 1
+        except (KeyboardInterrupt, _StopRequested):
+            status = 'interrupted'
+        finally:
+            self._restore_sigterm_handler(previous_handler)
+        self._write_demo_summary(status, driven, duration, episodes)
+        return TrainResult(status, self.metrics, None)
+
+    def _prepare_demo_folder(self):
+        held = self._held_episodes()
+        summary = read_json_file(self.run.summary_path) or {}
+        if held and summary.get('mode') != 'demo':
+            raise LearnerError('%s holds a training run (%s): a demo never writes into one; '
+                               'pick another run name (make demo RUN=...)' % (self.run.path, held))
+        self.run.clear_outputs()
+        self.run.create()
+        self.run.write_config(self.config)
+        if self.environment is not None:
+            self.run.write_json(ENVIRONMENT_FILE, self.environment)
+        self.run.episodes.rewrite([])
+        # Written at once: a demo killed before its first episode is still known as one.
+        self._write_demo_summary('running', 0.0, 0.0, 0)
+
+    def _write_demo_summary(self, status, driven, duration, episodes):
+        summary = self.metrics.summary()
+        summary.update({
+            'status': status, 'mode': 'demo', 'run_name': os.path.basename(self.run.path),
+            'algorithm': self.config['algorithm'], 'seed': self.config['run']['seed'],
+            'policy': getattr(self, '_policy_path', None), 'sim_s_driven': driven,
+            'duration_s': duration, 'episodes_planned': episodes,
+            'feature_source': self.features.source,
+            'features': list(self.features.names),
+        })
+        stats = getattr(self.env, 'stats', None)
+        if callable(stats):
+            summary['env'] = stats()
+        self.run.write_json('summary.json', summary)
+
     # ------------------------------------------------------------------ outputs
 
     def _write_summary(self, status):
@@ -411,3 +485,13 @@ class Trainer:
     def _restore_sigterm_handler(self, previous):
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)
+
+
+def _termination(record):
+    if record.success:
+        return 'success'
+    for flag, word in ((record.hit_person, 'person contact'), (record.collision, 'collision'),
+                       (record.timeout, 'timeout')):
+        if flag:
+            return word
+    return 'ended'

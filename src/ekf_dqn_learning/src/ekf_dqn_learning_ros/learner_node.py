@@ -14,9 +14,10 @@ import rospy
 
 from ekf_dqn_learning import node_params
 from ekf_dqn_learning.actions import ActionSet
-from ekf_dqn_learning.config import load_config
+from ekf_dqn_learning.config import load_config, resolve
 from ekf_dqn_learning.errors import LearnerError
 from ekf_dqn_learning.node_params import UNSET
+from ekf_dqn_learning.policy import read_policy
 from ekf_dqn_learning.reward import RewardFunction
 from ekf_dqn_learning.trainer import Trainer
 from ekf_dqn_learning.world_targets import apply_world_targets, load_target_centres
@@ -42,14 +43,26 @@ class LearnerNode:
 
     def __init__(self):
         params = node_params.read_params(private_param, private_param_names())
-        self.config_path = params['config']
+        self.mode = params['mode']
+        self.params = params
         overrides = {'run': {}}
         for key, unset in (('seed', -1), ('episodes', 0), ('eval_episodes', -1)):
             if params[key] != unset:
                 overrides['run'][key] = params[key]
         if params['evaluate_after_training'] is not UNSET:
             overrides['run']['evaluate_after_training'] = params['evaluate_after_training']
-        self.config = load_config(self.config_path, overrides)
+        self.policy = None
+        if self.mode == 'demo':
+            # The policy drives with the config it was trained with (its file holds it);
+            # only the seed of the demo's episodes and the facts of the world change below.
+            self.config_path = params['policy']
+            self.policy = read_policy(self.config_path)
+            self.config = resolve(self.policy.config, source=self.config_path)
+            if params['seed'] != -1:
+                self.config['run']['seed'] = params['seed']
+        else:
+            self.config_path = params['config']
+            self.config = load_config(self.config_path, overrides)
         # The GPS datum belongs to the world, not the learner: the launch file sets it once.
         if params['datum'] is not UNSET:
             self.config['features']['gps_datum'] = params['datum']
@@ -68,7 +81,6 @@ class LearnerNode:
         world_file = params['world_file']
         if world_file:
             apply_world_targets(self.config, load_target_centres(world_file))
-        self.mode = params['mode']
         self.resume = params['resume']
         self.overwrite = params['overwrite']
         self.checkpoint = params['checkpoint'] or None
@@ -117,7 +129,18 @@ class LearnerNode:
         self.episode_pub.publish(msg)
 
     def run(self):
-        """Returns the process exit code: 0 done, 1 failed, 130 interrupted (resumable)."""
+        """Returns the process exit code: 0 done, 1 failed, 130 interrupted (resumable;
+        a demo stopped by Ctrl-C / SIGTERM is not resumed, but its folder is complete)."""
+        if self.mode == 'demo':
+            agent = self.policy.build_agent(self.config, self.trainer.features)
+            rospy.loginfo('demo: %s policy %s (%s), state %s, greedy: no exploration, no '
+                          'learning', self.config['algorithm'], self.config_path,
+                          self.policy.kind, list(self.trainer.features.names))
+            result = self.trainer.drive(agent, duration=self.params['duration'],
+                                        episodes=self.params['episodes'],
+                                        policy_path=os.path.abspath(self.config_path))
+            report(self.trainer.run.path, 'demo %s' % result.status, result.metrics)
+            return 0 if result.completed else 130
         if self.mode == 'evaluate':
             metrics = self.trainer.evaluate(checkpoint=self.checkpoint)
             report(self.trainer.run.path, 'greedy evaluation', metrics)

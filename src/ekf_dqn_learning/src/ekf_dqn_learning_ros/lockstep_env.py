@@ -106,6 +106,11 @@ class LockstepEnv(MissionEnv):
         self._last_seen = {}
         self._publishers = {}
         self._last_tick_s = None
+        # Realtime simulator (make demo): commands sent after the simulator had already
+        # published the next tick, i.e. applied one tick late (in lockstep never).
+        self._newest_status_ns = -1
+        self.commands_sent = 0
+        self.commands_late = 0
 
     # ------------------------------------------------------------------ callbacks
 
@@ -141,6 +146,8 @@ class LockstepEnv(MissionEnv):
 
     def _on_status(self, msg):
         self._last_seen[STATUS_TOPIC] = time.monotonic()
+        self._newest_status_ns = max(self._newest_status_ns,
+                                     conversions.stamp_ns(msg.header.stamp))
         self._assembler.add_status(conversions.stamp_ns(msg.header.stamp), msg, msg.sensors,
                                    msg.tick)
 
@@ -234,6 +241,9 @@ class LockstepEnv(MissionEnv):
         cmd.twist.angular.z = omega
         self._cmd.publish(cmd)
         sent_ns = self._stamp_ns
+        self.commands_sent += 1
+        if self._newest_status_ns > sent_ns:
+            self.commands_late += 1
         tick = self._wait_tick(self._stamp_ns, 'tick after %d ns' % self._stamp_ns)
         braked = self._safety_braked(sent_ns)
         status = tick.status
@@ -245,6 +255,10 @@ class LockstepEnv(MissionEnv):
         obs = self._observe(tick)
         obs.safety_braked = braked
         return obs
+
+    def stats(self):
+        """For the demo's summary.json: how many commands missed their tick."""
+        return {'commands_sent': self.commands_sent, 'commands_late': self.commands_late}
 
     # ------------------------------------------------------------------ internals
 

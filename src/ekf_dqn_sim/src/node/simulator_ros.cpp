@@ -250,7 +250,11 @@ int SimulatorRos::runRealtime() {
   ros::WallRate rate(opt_.real_time_factor / sim_->config().control_period);
   while (ros::ok()) {
     rate.sleep();
+    const uint64_t tick_before = global_tick_;
     queue_.callAvailable(ros::WallDuration(0));
+    // A sim/reset has just published tick 0 of a new episode: like every other tick it
+    // lasts one period, so its command (the learner's answer to tick 0) is the one applied.
+    if (global_tick_ != tick_before) continue;
     if (sim_->output().mission.done) {
       if (opt_.realtime_auto_reset)
         startEpisode(static_cast<uint64_t>(opt_.seed) + episode_ + 1, opt_.randomize_start, {});

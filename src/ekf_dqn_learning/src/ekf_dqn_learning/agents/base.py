@@ -76,6 +76,26 @@ class Agent(abc.ABC):
                 'total_steps': self.total_steps, 'rng': self.rng.bit_generator.state,
                 'global_rng': capture_global_rng()}
 
+    def policy_state_dict(self):
+        """What acting greedily needs and nothing else (no replay, optimiser or RNG state):
+        the content of a policy file (ekf_dqn_learning.policy). Tensors and plain values
+        only, so the file loads with torch.load(weights_only=True)."""
+        raise NotImplementedError
+
+    def load_policy_state_dict(self, state):
+        """Take the greedy policy of policy_state_dict(); the agent then only acts."""
+        raise NotImplementedError
+
+    @classmethod
+    def policy_state_from_full(cls, state):
+        """policy_state_dict() of the agent whose state_dict() (a checkpoint's) is `state`."""
+        raise NotImplementedError
+
+    def _check_algorithm(self, state):
+        if state.get('algorithm') != self.algorithm:
+            raise ValueError('the file holds a %r agent, this config builds %r'
+                             % (state.get('algorithm'), self.algorithm))
+
     def load_state_dict(self, state):
         if state.get('algorithm') != self.algorithm:
             raise ValueError('checkpoint holds a %r agent, this run uses %r'

@@ -172,6 +172,20 @@ class DQNAgent(Agent):
         self.optimizer.load_state_dict(state['optimizer'])
         self.replay.load_state_dict(state['replay'])
 
+    def policy_state_dict(self):
+        return {'algorithm': self.algorithm,
+                'online': {k: v.detach().clone() for k, v in self.online.state_dict().items()}}
+
+    @classmethod
+    def policy_state_from_full(cls, state):
+        return {'algorithm': state.get('algorithm'), 'online': state['online']}
+
+    def load_policy_state_dict(self, state):
+        self._check_algorithm(state)
+        self.online.load_state_dict(state['online'])
+        if self.target is not None:
+            self.target.load_state_dict(state['online'])
+
 
 def _flush_denormals():
     # Adam's second-moment estimates decay into subnormal floats, which the CPU handles in

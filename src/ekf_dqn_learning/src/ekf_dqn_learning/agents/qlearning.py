@@ -1,6 +1,7 @@
 """Tabular Q-learning (Eq. 1) on a uniform grid over chosen state features."""
 
 import numpy as np
+import torch
 
 from .base import Agent
 
@@ -71,3 +72,20 @@ class QLearningAgent(Agent):
             raise ValueError('Q-table shape %s does not match the configured %s'
                              % (state['table'].shape, self.table.shape))
         self.table[...] = state['table']
+
+    def policy_state_dict(self):
+        return {'algorithm': self.algorithm, 'table': torch.from_numpy(self.table.copy())}
+
+    @classmethod
+    def policy_state_from_full(cls, state):
+        table = state['table']
+        return {'algorithm': state.get('algorithm'),
+                'table': torch.from_numpy(np.asarray(table, dtype=np.float64).copy())}
+
+    def load_policy_state_dict(self, state):
+        self._check_algorithm(state)
+        table = state['table'].numpy() if torch.is_tensor(state['table']) else state['table']
+        if table.shape != self.table.shape:
+            raise ValueError('Q-table shape %s does not match the configured %s'
+                             % (table.shape, self.table.shape))
+        self.table[...] = table
