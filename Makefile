@@ -20,7 +20,7 @@ RUN ?=
 RECORD ?=
 OVERWRITE ?=
 
-.PHONY: deps build test run report study reproduce reproduce-paper safety-scenario bench lint clean
+.PHONY: deps build test run demo report study reproduce reproduce-paper safety-scenario bench lint clean
 
 deps:
 	scripts/install_deps.sh
@@ -35,6 +35,18 @@ run: build
 	ALGO=$(call q,$(ALGO)) TASK=$(call q,$(TASK)) SEED=$(call q,$(SEED)) \
 	  EPISODES=$(call q,$(EPISODES)) RUN=$(call q,$(RUN)) RECORD=$(call q,$(RECORD)) \
 	  OVERWRITE=$(call q,$(OVERWRITE)) scripts/run.sh
+
+# The demo: a trained policy drives the people track in real time with the EKF and the
+# safety node (make demo RVIZ=1 DURATION=120 POLICY=file RUN=demo SEED=0 RTF=1); it records
+# runs/<RUN>/run.bag and writes its run report at the end, also after Ctrl-C. The variables
+# reach scripts/demo.sh through the environment (empty = its defaults), checked there.
+DURATION ?=
+POLICY ?=
+RVIZ ?=
+RTF ?=
+demo: build
+	RUN=$(call q,$(RUN)) DURATION=$(call q,$(DURATION)) POLICY=$(call q,$(POLICY)) \
+	  SEED=$(call q,$(SEED)) RTF=$(call q,$(RTF)) RVIZ=$(call q,$(RVIZ)) scripts/demo.sh
 
 # The run report of a recorded run (make run RECORD=1 RUN=name): runs/<name>/report/.
 # RUN reaches the shell through the environment, so no name can break the quoting; the

@@ -8,9 +8,17 @@
   <arg name="cmd_vel" default="cmd_vel"/>
   <arg name="output" default="log"/>
   <arg name="people_yield" default=""/>
+  <!-- realtime (launch/demo.launch): the simulator runs on the wall clock; the EKF keeps its
+       lockstep tick rule, which the realtime simulator's stamps and manifests still follow. -->
+  <arg name="mode" default="lockstep" doc="simulator mode: lockstep | realtime"/>
+  <arg name="real_time_factor" default=""/>
+  <arg name="realtime_auto_reset" default=""/>
 
   <include file="$(dirname)/simulator.launch">
     <arg name="task" value="$(arg task)"/>
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="realtime_auto_reset" value="$(arg realtime_auto_reset)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>
     <arg name="cmd_vel" value="$(arg cmd_vel)"/>

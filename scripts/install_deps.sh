@@ -16,6 +16,8 @@ packages=(
   libdiagnostic-msgs-dev python3-diagnostic-msgs libros-rosgraph-msgs-dev
   libtf2-dev libtf2-ros-dev python3-tf2-ros libtf2-msgs-dev libtf2-geometry-msgs-dev
   libtf2-bullet-dev libtf2-eigen-dev
+  # the demo's rviz markers (viz_node; rviz itself is optional and never installed here)
+  python3-visualization-msgs
   # simulation, estimation, vision
   libbullet-dev libeigen3-dev libyaml-cpp-dev
   libmrpt-poses-dev libmrpt-topography-dev libmrpt-math-dev libmrpt-random-dev
