@@ -18,6 +18,7 @@
   <test_depend>ekf_dqn_estimation</test_depend>
   <test_depend>ekf_dqn_learning</test_depend>
   <test_depend>ekf_dqn_safety</test_depend>
+  <test_depend>ekf_dqn_viz</test_depend>
   <test_depend>diagnostic_msgs</test_depend>
   <test_depend>genpy</test_depend>
   <test_depend>geometry_msgs</test_depend>

@@ -43,6 +43,8 @@ def test_people_robot_and_mission_line():
     assert [s.kind for s in shapes] == ['cylinder', 'sphere', 'text']
     assert shapes[0].pose[:2] == (1.0, 2.0) and shapes[2].text == 'walker'
     assert shapes[1].pose[2] == pytest.approx(1.5)  # head on top of the body
+    colours = markers.people_colours({'people': [{'name': 'walker', 'color': [255, 0, 0]}]})
+    assert markers.people_shapes(people, colours)[0].colour == (1.0, 0.0, 0.0, 1.0)
     robot = markers.robot_shapes(0.5, -0.2, 0.3, (0.455, 0.381, 0.237), 'hello')
     assert robot[0].pose == (0.5, -0.2, 0.237 / 2, 0.3) and robot[2].text == 'hello'
     assert markers.mission_text(2, 40, 'white', 1, 3) == \

@@ -19,6 +19,10 @@ ORANGE = (1.0, 0.6, 0.0, 1.0)
 RED = (0.9, 0.1, 0.1, 1.0)
 ROBOT_COLOUR = (0.75, 0.15, 0.1, 1.0)
 SKIN = (0.93, 0.76, 0.62, 1.0)
+PERSON_COLOUR = (0.2, 0.3, 0.8, 1.0)
+# Text offsets along map y: the view is top-down, where a height would not separate lines.
+MISSION_OFFSET = 0.55
+SAFETY_OFFSET = -0.55
 
 
 @dataclass
@@ -67,7 +71,8 @@ def world_shapes(world):
         radius = float(target.get('radius', 0.35))
         shapes.append(Shape('targets', i, 'cylinder', (x, y, 0.005, 0.0),
                             (2 * radius, 2 * radius, 0.01), rgb(target.get('color'))))
-        shapes.append(Shape('target_labels', i, 'text', (x, y, 0.35, 0.0), (0.0, 0.0, 0.25),
+        shapes.append(Shape('target_labels', i, 'text', (x, y - radius - 0.15, 0.3, 0.0),
+                            (0.0, 0.0, 0.2),
                             WHITE, '%d %s' % (i + 1, target.get('name', ''))))
     start = world.get('start')
     if start:
@@ -77,17 +82,25 @@ def world_shapes(world):
     return shapes
 
 
-def people_shapes(people):
-    """Shapes of ground_truth/people: `people` is [(name, x, y, radius, height)]."""
+def people_colours(world):
+    """{name: colour} of the world file's people (their `color`, else a blue)."""
+    return {p['name']: rgb(p.get('color'), default=PERSON_COLOUR)
+            for p in world.get('people') or [] if isinstance(p, dict) and 'name' in p}
+
+
+def people_shapes(people, colours=None):
+    """Shapes of ground_truth/people: `people` is [(name, x, y, radius, height)], each
+    drawn in its world-file colour (`colours`, from people_colours)."""
+    colours = colours or {}
     shapes = []
     for i, (name, x, y, radius, height) in enumerate(people):
         body = max(height - 2 * radius, 0.1)
         shapes.append(Shape('people', i, 'cylinder', (x, y, body / 2.0, 0.0),
-                            (2 * radius, 2 * radius, body), (0.2, 0.3, 0.8, 1.0)))
+                            (2 * radius, 2 * radius, body), colours.get(name, PERSON_COLOUR)))
         shapes.append(Shape('people_heads', i, 'sphere', (x, y, body + radius, 0.0),
                             (2 * radius, 2 * radius, 2 * radius), SKIN))
-        shapes.append(Shape('people_names', i, 'text', (x, y, height + 0.25, 0.0),
-                            (0.0, 0.0, 0.2), WHITE, name))
+        shapes.append(Shape('people_names', i, 'text', (x, y + radius + 0.15, height, 0.0),
+                            (0.0, 0.0, 0.15), WHITE, name))
     return shapes
 
 
@@ -100,8 +113,8 @@ def robot_shapes(x, y, yaw, size, mission_text=''):
               Shape('robot', 1, 'arrow', (x, y, height + 0.02, yaw), (0.5, 0.06, 0.06),
                     (1.0, 1.0, 0.0, 1.0))]
     if mission_text:
-        shapes.append(Shape('robot', 2, 'text', (x, y, height + 1.1, 0.0), (0.0, 0.0, 0.22),
-                            WHITE, mission_text))
+        shapes.append(Shape('robot', 2, 'text', (x, y + MISSION_OFFSET, height + 1.0, 0.0),
+                            (0.0, 0.0, 0.18), WHITE, mission_text))
     return shapes
 
 
@@ -130,7 +143,9 @@ def safety_view(braking, speed_scale, reason, limiting, nearest_range, nearest_k
 
 
 def safety_shape(view, x, y):
-    return Shape('safety', 0, 'text', (x, y, 1.6, 0.0), (0.0, 0.0, 0.3), view.colour, view.text)
+    """The safety line, below the robot in the top-down view."""
+    return Shape('safety', 0, 'text', (x, y + SAFETY_OFFSET, 1.2, 0.0), (0.0, 0.0, 0.2),
+                 view.colour, view.text)
 
 
 def yaw_quaternion(yaw):
