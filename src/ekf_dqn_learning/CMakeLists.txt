@@ -15,5 +15,8 @@ catkin_install_python(
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
+# The committed policy that launch/demo.launch drives with (models/README.md).
+install(DIRECTORY models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 # The module's unit tests are plain pytest files (test/test_*.py); `make test` runs them
 # with pytest directly, so nothing is registered here.

@@ -3,11 +3,11 @@
 A *policy file* keeps what acting greedily needs: the config the agent was trained with, the
 names of its state features and the agent's greedy part (the online network's weights, or
 the Q-table), nothing else: no replay memory, optimiser or RNG state (a 150-episode
-checkpoint is ~1.4 MB, its policy ~0.2 MB). Tensors, strings and integers only (the config
-and the source as JSON text: torch 1.13's weights-only unpickler refuses Python floats), so
-it loads with torch.load(weights_only=True): loading one runs no pickled code. `export_policy` writes one
-from a run's checkpoint (scripts/export_policy.py); `read_policy` reads a policy file or a
-whole checkpoint alike.
+checkpoint is ~1.6 MB, its policy ~0.18 MB). Tensors, strings and integers only (the
+config and the source as JSON text: torch 1.13's weights-only unpickler refuses Python
+floats), so it loads with torch.load(weights_only=True): loading one runs no pickled code.
+`export_policy` writes one from a run's checkpoint (scripts/export_policy.py);
+`read_policy` reads a policy file or a whole checkpoint alike.
 
 For driving a robot with a trained network where nothing learns (`make demo`, a real
 robot): `GreedyPolicy.from_file(path)` once, then `command(obs)` every tick.

@@ -76,6 +76,17 @@ class LockstepEnv(MissionEnv):
         required = [PREDICTION] if need_prediction else []
         used = [GPS, IMU, ODOM, START] + ([SONAR] if need_sonar else [])
         self._assembler = SharedTickAssembler(used, required)
+        # Set before the subscribers below: a realtime simulator's messages arrive at once.
+        # For the step-timeout diagnosis: when each topic last brought a message (wall,
+        # monotonic), who published the awaited topics at connect, the last tick's duration.
+        self._last_seen = {}
+        self._publishers = {}
+        self._last_tick_s = None
+        # Realtime simulator (make demo): commands sent after the simulator had already
+        # published the next tick, i.e. applied one tick late (in lockstep never).
+        self._newest_status_ns = -1
+        self.commands_sent = 0
+        self.commands_late = 0
         self._stamp_ns = None
         self._episode = None
         self._tick = None
@@ -101,16 +112,6 @@ class LockstepEnv(MissionEnv):
         self._cmd = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10,
                                     tcp_nodelay=True)
         self._reset = None
-        # For the step-timeout diagnosis: when each topic last brought a message (wall,
-        # monotonic), who published the awaited topics at connect, the last tick's duration.
-        self._last_seen = {}
-        self._publishers = {}
-        self._last_tick_s = None
-        # Realtime simulator (make demo): commands sent after the simulator had already
-        # published the next tick, i.e. applied one tick late (in lockstep never).
-        self._newest_status_ns = -1
-        self.commands_sent = 0
-        self.commands_late = 0
 
     # ------------------------------------------------------------------ callbacks
 
