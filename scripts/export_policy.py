@@ -31,9 +31,9 @@ def main():
     except LearnerError as exc:
         print('export_policy: %s' % exc, file=sys.stderr)
         return 2
-    print('policy: %s (%s, %d bytes, state %s)' % (args.out, policy.algorithm,
-                                                  os.path.getsize(args.out),
-                                                  ', '.join(policy.feature_names)))
+    print('policy: %s (%s, %d bytes, state %s)'
+          % (args.out, policy.algorithm, os.path.getsize(args.out),
+             ', '.join(policy.feature_names)))
     return 0
 
 
