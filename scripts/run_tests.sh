@@ -40,6 +40,10 @@ echo "== make run RECORD=1, then make report (tests/report_smoke_test.py: the ru
 /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/report_smoke_test.py \
   --junitxml="$results/pytest/report_smoke.xml" || status=1
 
+echo "== make demo (tests/demo_script_test.py: a short demo and a Ctrl-C'd one, bag and report)"
+/usr/bin/python3 -m pytest -q -p no:cacheprovider tests/demo_script_test.py \
+  --junitxml="$results/pytest/demo_script.xml" || status=1
+
 echo "== catkin_make install, then one episode from the install space (tests/install_smoke_test.py)"
 /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/install_smoke_test.py \
   --junitxml="$results/pytest/install_smoke.xml" || status=1
