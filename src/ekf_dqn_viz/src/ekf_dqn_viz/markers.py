@@ -97,8 +97,10 @@ def people_shapes(people, colours=None):
         body = max(height - 2 * radius, 0.1)
         shapes.append(Shape('people', i, 'cylinder', (x, y, body / 2.0, 0.0),
                             (2 * radius, 2 * radius, body), colours.get(name, PERSON_COLOUR)))
+        # A head narrower than the body, so that from above the body's colour shows round it.
+        head = 1.2 * radius
         shapes.append(Shape('people_heads', i, 'sphere', (x, y, body + radius, 0.0),
-                            (2 * radius, 2 * radius, 2 * radius), SKIN))
+                            (head, head, head), SKIN))
         shapes.append(Shape('people_names', i, 'text', (x, y + radius + 0.15, height, 0.0),
                             (0.0, 0.0, 0.15), WHITE, name))
     return shapes
