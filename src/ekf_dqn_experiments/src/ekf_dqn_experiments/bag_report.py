@@ -134,6 +134,8 @@ def _totals(rows):
 def _run_facts(folder, bag_path, world_path, reading, bag_episodes):
     config = folder.config
     learned = sum(1 for e in bag_episodes if e.csv_episode is not None)
+    # A demo's (make demo) rows are greedy episodes driven by a trained policy.
+    demo = (folder.summary or {}).get('mode') == 'demo'
     facts = [('run folder', os.path.abspath(folder.path)),
              ('algorithm', config.get('algorithm', 'unknown')),
              ('seed', (config.get('run') or {}).get('seed', 'unknown')),
@@ -141,8 +143,10 @@ def _run_facts(folder, bag_path, world_path, reading, bag_episodes):
              ('world', world_path or 'unknown'),
              ('bag', '%s (%d bytes%s)' % (os.path.abspath(bag_path), os.path.getsize(bag_path),
                                           ', re-indexed' if reading.reindexed else '')),
-             ('episodes in the bag', '%d (%d of them training episodes of episodes.csv)'
-              % (len(bag_episodes), learned))]
+             ('episodes in the bag', '%d (%d of them %s episodes of episodes.csv)'
+              % (len(bag_episodes), learned, 'demo (greedy)' if demo else 'training'))]
+    if demo:
+        facts.append(('policy', folder.summary.get('policy') or 'unknown'))
     if folder.summary:
         facts.append(('run status', folder.summary.get('status', 'unknown')))
     return facts
