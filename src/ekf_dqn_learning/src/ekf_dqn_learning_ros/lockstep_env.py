@@ -80,6 +80,17 @@ class LockstepEnv(MissionEnv):
         required = [ekf_topic] if ekf_topic else []
         used = [GPS, IMU, ODOM, START] + ([SONAR] if need_sonar else [])
         self._assembler = SharedTickAssembler(used, required)
+        # Set before the subscribers below: a realtime simulator's messages arrive at once.
+        # For the step-timeout diagnosis: when each topic last brought a message (wall,
+        # monotonic), who published the awaited topics at connect, the last tick's duration.
+        self._last_seen = {}
+        self._publishers = {}
+        self._last_tick_s = None
+        # Realtime simulator (make demo): commands sent after the simulator had already
+        # published the next tick, i.e. applied one tick late (in lockstep never).
+        self._newest_status_ns = -1
+        self.commands_sent = 0
+        self.commands_late = 0
         self._stamp_ns = None
         self._episode = None
         self._tick = None
@@ -107,11 +118,6 @@ class LockstepEnv(MissionEnv):
         self._cmd = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10,
                                     tcp_nodelay=True)
         self._reset = None
-        # For the step-timeout diagnosis: when each topic last brought a message (wall,
-        # monotonic), who published the awaited topics at connect, the last tick's duration.
-        self._last_seen = {}
-        self._publishers = {}
-        self._last_tick_s = None
 
     # ------------------------------------------------------------------ callbacks
 
@@ -147,6 +153,8 @@ class LockstepEnv(MissionEnv):
 
     def _on_status(self, msg):
         self._last_seen[STATUS_TOPIC] = time.monotonic()
+        self._newest_status_ns = max(self._newest_status_ns,
+                                     conversions.stamp_ns(msg.header.stamp))
         self._assembler.add_status(conversions.stamp_ns(msg.header.stamp), msg, msg.sensors,
                                    msg.tick)
 
@@ -240,6 +248,9 @@ class LockstepEnv(MissionEnv):
         cmd.twist.angular.z = omega
         self._cmd.publish(cmd)
         sent_ns = self._stamp_ns
+        self.commands_sent += 1
+        if self._newest_status_ns > sent_ns:
+            self.commands_late += 1
         tick = self._wait_tick(self._stamp_ns, 'tick after %d ns' % self._stamp_ns)
         braked = self._safety_braked(sent_ns)
         status = tick.status
@@ -251,6 +262,10 @@ class LockstepEnv(MissionEnv):
         obs = self._observe(tick)
         obs.safety_braked = braked
         return obs
+
+    def stats(self):
+        """For the demo's summary.json: how many commands missed their tick."""
+        return {'commands_sent': self.commands_sent, 'commands_late': self.commands_late}
 
     # ------------------------------------------------------------------ internals
 
