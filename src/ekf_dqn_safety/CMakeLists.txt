@@ -68,12 +68,14 @@ add_executable(person_eval src/tools/person_eval.cpp)
 target_link_libraries(person_eval safety_eval)
 add_executable(person_bench bench/person_bench.cpp)
 target_link_libraries(person_bench safety_eval)
+target_include_directories(person_bench SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
 add_executable(make_dataset src/tools/make_dataset.cpp)
 target_link_libraries(make_dataset safety_dataset)
 
 add_executable(safety_bench bench/safety_bench.cpp)
 target_link_libraries(safety_bench safety_dataset safety_core)
+target_include_directories(safety_bench SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
 install(TARGETS make_dataset person_bench person_eval safety_bench safety_core safety_dataset
   safety_eval

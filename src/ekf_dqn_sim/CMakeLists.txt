@@ -48,6 +48,7 @@ target_link_libraries(sim_core PRIVATE ${BULLET_LIBRARIES} mrpt::topography PUBL
 
 add_executable(sim_bench src/tools/sim_bench.cpp)
 target_link_libraries(sim_bench sim_core)
+target_include_directories(sim_bench SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 add_executable(check_world src/tools/check_world.cpp)
 target_link_libraries(check_world sim_core)
 

@@ -4,9 +4,8 @@
 // models/MODEL_CARD.md.
 //   person_bench FIXTURE_YAML MODEL_DIR [--card MODEL_CARD.md] [passes, default 5]
 //                [ssd sizes, default 300 224 160 128]
+#include <ekf_dqn_common/cpu_clock.h>
 #include <opencv2/core/utility.hpp>
-
-#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -29,11 +28,7 @@ namespace {
 
 // CPU time of the whole process (all of OpenCV's threads), ms. On cores shared with other
 // jobs the wall-clock time also counts the waits for a core; this does not.
-double processCpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
+double processCpuMs() { return 1e3 * ekf_dqn_common::processCpuSeconds(); }
 
 void row(std::string& out, BoxPersonLocator& loc, const std::vector<AnnotatedFrame>& frames,
          int passes, int threads) {

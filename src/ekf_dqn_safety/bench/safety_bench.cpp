@@ -3,6 +3,7 @@
 // when a column model is given, ColumnLocator::locate (preprocessing + inference + points).
 // `make bench` runs it.
 //   safety_bench MODEL_YAML SENSORS_YAML [frames] [COLUMN_MODEL_YAML]
+#include <ekf_dqn_common/cpu_clock.h>
 #include <opencv2/core/utility.hpp>
 
 #include <algorithm>
@@ -23,11 +24,7 @@ using namespace ekf_dqn_safety;
 
 namespace {
 
-double cpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
+double cpuMs() { return 1e3 * ekf_dqn_common::processCpuSeconds(); }
 
 struct Timing {
   std::vector<double> wall, cpu;  // ms per frame, sorted

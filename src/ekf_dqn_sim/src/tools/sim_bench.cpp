@@ -3,6 +3,8 @@
 // wall time, and per second of this process's CPU time: the second is what the core costs
 // and barely moves when other processes share the cores (this thread's CPU time: library
 // thread pools that only wait are not the core's cost).
+#include <ekf_dqn_common/cpu_clock.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,12 +26,6 @@ struct Result {
   int episodes;
 };
 
-double cpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 Result run(const WorldConfig& world, SimConfig cfg, long ticks, bool camera) {
   cfg.camera.enabled = camera;
   Simulator sim(world, cfg);
@@ -37,7 +33,7 @@ Result run(const WorldConfig& world, SimConfig cfg, long ticks, bool camera) {
   int episodes = 1;
   uint64_t checksum = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = cpuSeconds();
+  const double cpu0 = ekf_dqn_common::threadCpuSeconds();
   for (long i = 0; i < ticks; ++i) {
     const auto& out = sim.output();
     if (out.mission.done) {
@@ -50,7 +46,7 @@ Result run(const WorldConfig& world, SimConfig cfg, long ticks, bool camera) {
     if (camera && sim.renderCamera(frame)) checksum += frame.rgb[frame.rgb.size() / 2];
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double cpu = cpuSeconds() - cpu0;
+  const double cpu = ekf_dqn_common::threadCpuSeconds() - cpu0;
   if (checksum == 1) std::printf(" ");  // keeps the render from being optimised away
   return {ticks / s, ticks / cpu, episodes};
 }
