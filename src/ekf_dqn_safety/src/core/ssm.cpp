@@ -32,13 +32,13 @@ double bodyDistance(double px, double py, double x, double y, double theta, cons
 }
 
 // Surface distance between the body and the obstacle at t = 0, dt, ..., horizon while the
-// robot follows `cmd` for the reaction time and then brakes, and the obstacle walks on.
-std::vector<double> separations(const Twist2D& cmd, const Obstacle& o, double horizon,
-                                const SsmConfig& c) {
+// robot follows `cmd` for the reaction time and then brakes, and the obstacle walks on; into
+// `out`, whose storage a caller reuses across candidates and obstacles.
+void separations(const Twist2D& cmd, const Obstacle& o, double horizon, const SsmConfig& c,
+                 std::vector<double>& out) {
   const double stop = stopTime(cmd, c);
   const int n = static_cast<int>(std::ceil(horizon / c.time_step - 1e-9));
-  std::vector<double> out;
-  out.reserve(static_cast<size_t>(n) + 1);
+  out.clear();
   out.push_back(bodyDistance(o.x, o.y, 0.0, 0.0, 0.0, c));
   for (int i = 1; i <= n; ++i) {
     const double t = std::min(i * c.time_step, horizon);
@@ -52,6 +52,12 @@ std::vector<double> separations(const Twist2D& cmd, const Obstacle& o, double ho
     }
     out.push_back(bodyDistance(o.x + o.vx * t, o.y + o.vy * t, x, y, theta, c));
   }
+}
+
+std::vector<double> separations(const Twist2D& cmd, const Obstacle& o, double horizon,
+                                const SsmConfig& c) {
+  std::vector<double> out;
+  separations(cmd, o, horizon, c, out);
   return out;
 }
 
@@ -125,10 +131,11 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
   std::vector<std::vector<double>> standing(around.size());
   for (size_t i = 0; i < around.size(); ++i) standing[i] = separations({}, around[i], horizon, c);
   // The obstacle that rules out a candidate, or -1 when the candidate is allowed.
+  std::vector<double> s;
   auto blocker = [&](const Twist2D& cmd) {
     const double slack = cmd.v == 0.0 ? c.slack : 1e-9;
     for (size_t i = 0; i < around.size(); ++i) {
-      const auto s = separations(cmd, around[i], horizon, c);
+      separations(cmd, around[i], horizon, c, s);
       const double need = required(around[i], c);
       // Up to the instant they would touch a standing robot: a straight-line prediction
       // after that walks them through the body.
