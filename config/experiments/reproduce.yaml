@@ -12,6 +12,6 @@ groups:
      seeds: [0, 1, 2, 3, 4]}
   - {name: ekf_dqn_p2, label: "EKF-DQN s_{k+2}", algo: ekf_dqn_p2, task: default,
      seeds: [0, 1, 2, 3, 4]}
-  - {name: ekf_dqn_p0, label: "EKF-DQN s_{k|k} (filtered, p = 0; not in the paper)",
-     algo: ekf_dqn_p0, task: default,
+  # EKF-DQN(0), not in the paper: the EKF's filtered state, to tell prediction from filtering.
+  - {name: ekf_dqn_p0, label: "EKF-DQN s_{k|k}", algo: ekf_dqn_p0, task: default,
      seeds: [0, 1, 2, 3, 4]}

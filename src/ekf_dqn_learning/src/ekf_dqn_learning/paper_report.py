@@ -437,7 +437,7 @@ def reproduce_markdown(spec, sweep=None, figures=None, n_resamples=10000, seed=0
              'Spec: `%s`%s' % (os.path.basename(spec.path), described), '',
              sweep_markdown(sweep), '', '## Table 2', '', table2_markdown(spec),
              '## Q-learning', '', qlearning_markdown(spec), '',
-             '## EKF-DQN vs DQN', '',
+             '## EKF-DQN vs DQN, and prediction vs filtering (EKF-DQN(p) vs EKF-DQN(0))', '',
              comparison_markdown(spec, n_resamples=n_resamples, seed=seed), '## Figures', '']
     for name, entry in (figures or {}).items():
         if 'missing' in entry:
