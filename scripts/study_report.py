@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the learning-study table of a sweep: one row per group of the spec.
 
-    scripts/study_report.py config/experiments/study.yaml [--out FILE]
+    scripts/study_report.py config/experiments/study.yaml [--out FILE] [--groups a,b]
 
 Columns: change, config, seeds finished, training and greedy success, reward average, first
 episode with MA20 >= 7 per seed, mean wall time per run. Default FILE:
@@ -27,12 +27,22 @@ def main(argv=None):
     parser.add_argument('--out', default='',
                         help='output file (default: <results>/learning_study_table.md)')
     parser.add_argument('--root', default=ROOT, help='repository root the spec is relative to')
+    parser.add_argument('--groups', default='',
+                        help='comma-separated groups of the spec, in the spec\'s order (default: all)')
     args = parser.parse_args(argv)
     try:
         spec = load_spec(args.spec, args.root)
     except ConfigError as exc:
         print('study_report: %s' % exc, file=sys.stderr)
         return 2
+    if args.groups:
+        wanted = args.groups.split(',')
+        unknown = sorted(set(wanted) - {g.name for g in spec.groups})
+        if unknown:
+            print('study_report: no group %s in %s' % (', '.join(unknown), args.spec),
+                  file=sys.stderr)
+            return 2
+        spec.groups = [g for g in spec.groups if g.name in wanted]
     if finished_run_count(spec) == 0:
         print('study_report: no finished run under %s' % spec.runs_root, file=sys.stderr)
         return 1

@@ -96,6 +96,12 @@ def test_study_report_cli(sweep, capsys):
     assert script.main([sweep.path, '--root', root]) == 0
     text = open(os.path.join(sweep.results, 'learning_study_table.md')).read()
     assert text.startswith('# Learning study: spec.yaml') and '| Q-learning |' in text
+    # A subset of the groups, e.g. the rows rerun after a change of default.
+    out = os.path.join(sweep.results, 'subset.md')
+    assert script.main([sweep.path, '--root', root, '--groups', 'dqn', '--out', out]) == 0
+    subset = open(out).read()
+    assert '| DQN |' in subset and '| Q-learning |' not in subset
+    assert script.main([sweep.path, '--root', root, '--groups', 'dqn,nope', '--out', out]) == 2
 
 
 def test_seed_band_and_trajectory_plot(tmp_path):
