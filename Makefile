@@ -7,6 +7,18 @@ WS := catkin_ws
 CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
 	-DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror"
 JOBS ?= 2
+# The workspace that run.sh and the sweeps use: devel (built here first: `make run` runs
+# deps and build) or install (an install space made beforehand, e.g. the Docker image's,
+# which sets CATKIN_SPACE=install: nothing is installed or built, no build tools needed).
+CATKIN_SPACE ?= devel
+export CATKIN_SPACE
+ifeq ($(CATKIN_SPACE),install)
+BUILD_STEP :=
+DEPS_STEP :=
+else
+BUILD_STEP := build
+DEPS_STEP := deps
+endif
 # make run ALGO=dqn SEED=3 EPISODES=50 RUN=name RECORD=1 TASK=paper OVERWRITE=1
 # (empty = run.sh's defaults). The recipe passes each one single-quoted (`q`), so a value
 # with spaces or shell characters reaches run.sh as it was given and is refused there by
@@ -20,7 +32,8 @@ RUN ?=
 RECORD ?=
 OVERWRITE ?=
 
-.PHONY: deps build test run report study reproduce reproduce-paper safety-scenario bench lint clean
+.PHONY: deps build test run report study reproduce reproduce-paper safety-scenario bench lint clean \
+	docker docker-test
 
 deps:
 	scripts/install_deps.sh
@@ -31,7 +44,7 @@ build: deps
 test: build
 	scripts/run_tests.sh
 
-run: build
+run: $(BUILD_STEP)
 	ALGO=$(call q,$(ALGO)) TASK=$(call q,$(TASK)) SEED=$(call q,$(SEED)) \
 	  EPISODES=$(call q,$(EPISODES)) RUN=$(call q,$(RUN)) RECORD=$(call q,$(RECORD)) \
 	  OVERWRITE=$(call q,$(OVERWRITE)) scripts/run.sh
@@ -41,7 +54,7 @@ run: build
 # report reads the bag with the rosbag Python API and needs no build. rosbag record writes
 # run.bag.active and renames it when it stops: a killed recording leaves only that file.
 report: export REPORT_RUN := $(RUN)
-report: deps
+report: $(DEPS_STEP)
 	@run_dir="$${RUNS_ROOT:-runs}/$$REPORT_RUN"; bag="$$run_dir/run.bag"; \
 	if [ -z "$$REPORT_RUN" ]; then echo "make report: give RUN=<name of a folder of $${RUNS_ROOT:-runs}/>" >&2; exit 2; fi; \
 	if [ ! -d "$$run_dir" ]; then echo "make report: no run folder $$run_dir (RUN=$$REPORT_RUN)" >&2; exit 2; fi; \
@@ -53,14 +66,14 @@ report: deps
 # The learning study (docs/results/learning_study.md) and the paper's Table 2 experiment
 # (docs/results/reproduce.md): every run through the whole stack, N at a time, resumable.
 N ?= $(shell nproc)
-study: build
+study: $(BUILD_STEP)
 	scripts/sweep.sh config/experiments/study.yaml $(N) study_report.py
 
-reproduce: build
+reproduce: $(BUILD_STEP)
 	scripts/sweep.sh config/experiments/reproduce.yaml $(N) reproduce_report.py
 
 # The same experiment with the paper's literal configurations (docs/results/paper_config/).
-reproduce-paper: build
+reproduce-paper: $(BUILD_STEP)
 	scripts/sweep.sh config/experiments/reproduce_paper.yaml $(N) reproduce_report.py
 
 # The safety scenario suite (config/scenarios/, config/experiments/safety_suite.yaml): every
@@ -71,6 +84,16 @@ safety-scenario: build
 
 bench: build
 	scripts/bench.sh
+
+# The Docker image (docker/Dockerfile, docker/README.md): docker where its engine runs, else
+# podman; the debian:bookworm base made with debootstrap when no registry can be reached.
+# docker-test trains EPISODES (default 3) episodes inside it and checks episodes.csv.
+IMAGE ?= ekf-dqn
+docker:
+	IMAGE=$(call q,$(IMAGE)) docker/build_image.sh
+
+docker-test:
+	IMAGE=$(call q,$(IMAGE)) EPISODES=$(call q,$(or $(EPISODES),3)) docker/test_image.sh
 
 lint:
 	scripts/lint.py

@@ -1,19 +1,65 @@
-# The EKF-DQN stack on Debian bookworm, installed by the same script CI runs.
-#   docker build -f docker/Dockerfile -t ekf-dqn .
+# The EKF-DQN stack on Debian bookworm, in two stages (docker/README.md):
+#   build:   the build tools (scripts/install_deps.sh --build), `catkin_make install`
+#   runtime: the install space and the repository's scripts and configs, with only the
+#            packages they run with (install_deps.sh --runtime and the libraries the built
+#            nodes link to); no compiler, no headers, no test tools. The image.
+#   make docker && make docker-test         (docker, or podman where docker does not run)
 #   docker run --rm -v "$PWD/runs:/ekf-dqn/runs" ekf-dqn            # make run
-FROM debian:bookworm
+FROM debian:bookworm AS build
 
 ENV DEBIAN_FRONTEND=noninteractive \
     PATH=/usr/bin:/usr/sbin:/bin:/sbin:/usr/local/bin
+ARG JOBS=2
 
 WORKDIR /ekf-dqn
 # Dependencies first, so the layer survives source edits (the Debian packages and the SSD
 # person detector's weights, which fetch_ssd_model.sh puts under src/ekf_dqn_safety/models/).
 COPY scripts/install_deps.sh scripts/fetch_ssd_model.sh scripts/
-RUN scripts/install_deps.sh && rm -rf /var/lib/apt/lists/*
+RUN scripts/install_deps.sh --build && rm -rf /var/lib/apt/lists/*
+
+# Only what the build reads (bringup installs config/ and launch/), so edits elsewhere keep
+# this stage cached.
+COPY catkin_ws catkin_ws
+COPY src src
+COPY config config
+COPY launch launch
+COPY docker/runtime_libs.sh docker/
+# The install space (catkin_ws/install: nodes, Python packages, launch files, configs and
+# models, the weights too), then the packages of the libraries its binaries load.
+RUN cd catkin_ws \
+    && catkin_make install -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
+         -DCMAKE_CXX_FLAGS="-Wall -Wextra -Werror" -DCATKIN_ENABLE_TESTING=OFF -j"$JOBS" \
+    && cd .. && docker/runtime_libs.sh catkin_ws/install > /runtime-libs.txt \
+    && echo "runtime libraries: $(tr '\n' ' ' < /runtime-libs.txt)"
+
+
+FROM debian:bookworm AS runtime
+
+ENV DEBIAN_FRONTEND=noninteractive \
+    PATH=/usr/bin:/usr/sbin:/bin:/sbin:/usr/local/bin \
+    CATKIN_SPACE=install
+
+# No documentation, manual pages or translations from the packages below (copyrights kept).
+RUN printf '%s\n' 'path-exclude=/usr/share/doc/*' 'path-include=/usr/share/doc/*/copyright' \
+      'path-exclude=/usr/share/man/*' 'path-exclude=/usr/share/info/*' \
+      'path-exclude=/usr/share/locale/*' > /etc/dpkg/dpkg.cfg.d/01-ekf-dqn-nodoc
+
+WORKDIR /ekf-dqn
+# The runtime group first: this layer survives source edits.
+COPY scripts/install_deps.sh scripts/
+COPY docker/stand_ins.sh docker/
+RUN apt-get update && docker/stand_ins.sh && scripts/install_deps.sh --runtime \
+    && apt-get clean && rm -rf /var/lib/apt/lists/*
+COPY --from=build /runtime-libs.txt /tmp/
+# shellcheck disable=SC2046
+RUN scripts/install_deps.sh --runtime $(cat /tmp/runtime-libs.txt) \
+    && apt-get clean && rm -rf /var/lib/apt/lists/* /tmp/runtime-libs.txt
 
 COPY . .
-RUN make build
+COPY --from=build /ekf-dqn/catkin_ws/install catkin_ws/install
+# Fails the build when a node's library or a Python module of the run is missing.
+RUN docker/runtime_libs.sh --check catkin_ws/install \
+    && /usr/bin/python3 -c 'import matplotlib, nav_msgs.msg, rosbag, rospy, scipy.stats, torch'
 
 VOLUME ["/ekf-dqn/runs"]
 CMD ["make", "run"]
