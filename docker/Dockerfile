@@ -14,7 +14,10 @@ ARG JOBS=2
 WORKDIR /ekf-dqn
 # Dependencies first, so the layer survives source edits (the Debian packages and the SSD
 # person detector's weights, which fetch_ssd_model.sh puts under src/ekf_dqn_safety/models/).
+# The models folder comes first: weights that the host fetched (make docker does, with the
+# host's own network settings) are checked by their hash and not downloaded again.
 COPY scripts/install_deps.sh scripts/fetch_ssd_model.sh scripts/
+COPY src/ekf_dqn_safety/models src/ekf_dqn_safety/models
 RUN scripts/install_deps.sh --build && rm -rf /var/lib/apt/lists/*
 
 # Only what the build reads (bringup installs config/ and launch/), so edits elsewhere keep

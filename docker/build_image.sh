@@ -81,6 +81,13 @@ else
   fi
 fi
 
+# The detector's weights through the host's pip (its proxy and certificates), into the
+# build context: the build stage then only checks them. Without pip here, the build stage
+# downloads them itself.
+if /usr/bin/python3 -m pip --version >/dev/null 2>&1; then
+  scripts/fetch_ssd_model.sh || echo "make docker: the host could not fetch the weights: the build stage will try" >&2
+fi
+
 t0=$(date +%s)
 args=(build -f docker/Dockerfile -t "$image" --build-arg "JOBS=${JOBS:-$(nproc)}")
 # podman: RUN steps in a chroot (no container runtime needed), the base never pulled.
