@@ -60,8 +60,13 @@ RUN scripts/install_deps.sh --runtime $(cat /tmp/runtime-libs.txt) \
 
 COPY . .
 COPY --from=build /ekf-dqn/catkin_ws/install catkin_ws/install
-# Fails the build when a node's library or a Python module of the run is missing.
+# Fails the build when a node's library, a package of the workspace (as roslaunch finds
+# them) or a Python module of the run is missing.
 RUN docker/runtime_libs.sh --check catkin_ws/install \
+    && bash -c 'source catkin_ws/install/setup.bash && for p in ekf_dqn_sim ekf_dqn_estimation \
+         ekf_dqn_learning ekf_dqn_safety rosbag rosout; do rospack_path=$(/usr/bin/python3 -c \
+         "import rospkg, sys; print(rospkg.RosPack().get_path(sys.argv[1]))" "$p") || exit 1; \
+         echo "$p: $rospack_path"; done' \
     && /usr/bin/python3 -c 'import matplotlib, nav_msgs.msg, rosbag, rospy, scipy.stats, torch'
 
 VOLUME ["/ekf-dqn/runs"]

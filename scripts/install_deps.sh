@@ -14,8 +14,9 @@ set -euo pipefail
 # libraries of the C++ nodes come with the -dev packages below (or, in the Docker image,
 # from the list docker/runtime_libs.sh makes).
 runtime=(
-  # ROS 1 runtime: roslaunch (master, rosout), rospy, rosbag record and the bag API
-  python3-rospy python3-roslaunch python3-rostopic python3-rosgraph python3-rosgraph-msgs
+  # ROS 1 runtime: the env hooks (ROS_PACKAGE_PATH ...), roslaunch (master, rosout), rospy,
+  # rosbag record and the bag API
+  ros-environment python3-rospy python3-roslaunch python3-rostopic python3-rosgraph python3-rosgraph-msgs
   python3-rosbag python3-genpy
   # messages (Python side; the workspace's own are generated into it)
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs
