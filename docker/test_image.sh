@@ -5,7 +5,8 @@
 # container; where it cannot (podman here: "the container runtime may not set resource
 # limits"), through the image's own file system: `podman mount` of a container made from
 # it, /proc, /dev, /sys, /etc/hosts and /etc/resolv.conf bound in, the image's environment
-# and working directory, and chroot. ROUTE=run or ROUTE=chroot forces one.
+# and working directory, and chroot. ROUTE=run or ROUTE=chroot forces one. TIMEOUT (seconds,
+# default 1800) bounds the command.
 #   make docker-test                        3 episodes
 #   make docker-test EPISODES=10
 #   ROUTE=chroot CMD='make run ALGO=dqn EPISODES=1' docker/test_image.sh   any command
@@ -23,6 +24,9 @@ case "$route" in
   *) echo "make docker-test: ROUTE must be auto, run or chroot, got '$route'" >&2; exit 2 ;;
 esac
 cmd="${CMD:-make run EPISODES=$episodes RUN=docker_test OVERWRITE=1}"
+# A hung command (e.g. roslaunch waiting on a node that never started) fails the test.
+limit="${TIMEOUT:-1800}"
+[[ $limit =~ ^[1-9][0-9]*$ ]] || { echo "make docker-test: TIMEOUT must be seconds >= 1, got '$limit'" >&2; exit 2; }
 engine_pick
 "$engine" image inspect "$image" >/dev/null 2>&1 ||
   { echo "make docker-test: no image $image ($engine): make docker first" >&2; exit 2; }
@@ -33,8 +37,24 @@ chmod 755 "$runs"
 ctr=""
 mnt=""
 bound=()
+# Processes still running inside the chroot (a command that timed out): ended by their id,
+# roslaunch first gets SIGINT to stop its nodes.
+stop_chrooted() {
+  local sig pid pids
+  for sig in INT TERM KILL; do
+    pids=()
+    for pid in /proc/[0-9]*; do
+      [ "$(readlink "$pid/root" 2>/dev/null)" = "$mnt" ] && pids+=("${pid#/proc/}")
+    done
+    [ ${#pids[@]} -gt 0 ] || return 0
+    echo "make docker-test: sending SIG$sig to ${#pids[@]} process(es) left in the chroot" >&2
+    kill -s "$sig" "${pids[@]}" 2>/dev/null || true
+    sleep 5
+  done
+}
 cleanup() {
   local i
+  [ -z "$mnt" ] || stop_chrooted
   for ((i = ${#bound[@]} - 1; i >= 0; i--)); do umount -l "${bound[$i]}" 2>/dev/null || true; done
   if [ -n "$ctr" ]; then
     podman umount "$ctr" >/dev/null 2>&1 || true
@@ -50,7 +70,7 @@ t0=$(date +%s)
 
 run_route() {
   echo "make docker-test: $engine run --rm -v $runs:$workdir/runs $image $cmd"
-  "$engine" run --rm -v "$runs:$workdir/runs" "$image" bash -c "$cmd"
+  timeout -s INT -k 60 "$limit" "$engine" run --rm -v "$runs:$workdir/runs" "$image" bash -c "$cmd"
 }
 
 bind() { # bind SOURCE TARGET-IN-IMAGE
@@ -80,7 +100,7 @@ chroot_route() {
   port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
   echo "make docker-test: chroot $mnt (podman mount of $image), in $workdir: $cmd"
   # shellcheck disable=SC2016  # $1 and $* are the inner shell's
-  chroot "$mnt" /usr/bin/env -i HOME=/root TERM="${TERM:-dumb}" "${env[@]}" \
+  timeout -s INT -k 60 "$limit" chroot "$mnt" /usr/bin/env -i HOME=/root TERM="${TERM:-dumb}" "${env[@]}" \
     ROS_MASTER_URI="http://localhost:$port" \
     /bin/bash -c 'cd "$1" && shift && eval "$*"' bash "$workdir" "$cmd"
 }
