@@ -54,7 +54,6 @@ COPY docker/stand_ins.sh docker/
 RUN apt-get update && docker/stand_ins.sh && scripts/install_deps.sh --runtime \
     && apt-get clean && rm -rf /var/lib/apt/lists/*
 COPY --from=build /runtime-libs.txt /tmp/
-# shellcheck disable=SC2046
 RUN scripts/install_deps.sh --runtime $(cat /tmp/runtime-libs.txt) \
     && apt-get clean && rm -rf /var/lib/apt/lists/* /tmp/runtime-libs.txt
 
