@@ -28,7 +28,7 @@ def main(argv=None):
                         help='output file (default: <results>/learning_study_table.md)')
     parser.add_argument('--root', default=ROOT, help='repository root the spec is relative to')
     parser.add_argument('--groups', default='',
-                        help='comma-separated groups of the spec, in the spec\'s order (default: all)')
+                        help='comma-separated groups of the spec (default: all)')
     args = parser.parse_args(argv)
     try:
         spec = load_spec(args.spec, args.root)
