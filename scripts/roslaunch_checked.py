@@ -5,9 +5,10 @@
 
 Plain roslaunch exits 0 when a required node exits 1; this runs it, shows its output as it
 comes (also appended to --log), and exits 0 only when the learner ended cleanly and no node
-failed, 130 when stopped by Ctrl-C / SIGTERM, 1 when a node failed (roslaunch's own code when
-roslaunch failed). A failure ends with the failed node's error lines (written to
---explanation instead, for a caller that prints them after its own output). The learner's
+failed, 130 when stopped by Ctrl-C / SIGTERM, 1 when a node failed or could not be started
+(roslaunch then runs on without it: this stops it), roslaunch's own code when roslaunch
+failed. A failure ends with the failed node's error lines (written to --explanation instead,
+for a caller that prints them after its own output). The learner's
 normal end is shown as one plain line instead of roslaunch's red "REQUIRED process has
 died" banner; a failure keeps the banner.
 """
@@ -52,9 +53,15 @@ def main(argv=None):
                             errors='replace', bufsize=1)
     previous = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
     log = open(args.log, 'a') if args.log else None
+    stopping = False
     try:
         for line in proc.stdout:
             show(watcher.feed(line), log)
+            if watcher.should_stop and not stopping and proc.poll() is None:
+                # A node that cannot start leaves roslaunch waiting forever: end it, as
+                # Ctrl-C would, and read its shutdown output to the end.
+                stopping = True
+                proc.send_signal(signal.SIGINT)
         show(watcher.finish(), log)
         roslaunch_code = proc.wait()
     finally:

@@ -148,6 +148,21 @@ def test_make_run_exits_2_when_a_node_fails_and_names_run_sh_code(env, tmp_path)
     assert last[1].startswith('make: *** [') and last[1].endswith('run] Error 1'), last
 
 
+def test_a_node_roslaunch_cannot_start_ends_the_launch_instead_of_hanging(env, tmp_path):
+    # roslaunch itself prints "cannot launch node of type ..." and runs on without the node.
+    launch = tmp_path / 'ghost.launch'
+    launch.write_text('<launch>\n  <node pkg="ekf_dqn_sim" type="no_such_node" name="ghost" '
+                      'required="true"/>\n</launch>\n')
+    port = env['ROS_MASTER_URI'].rsplit(':', 1)[1]
+    done = subprocess.run(['/usr/bin/python3', 'scripts/roslaunch_checked.py', '--', '-p', port,
+                           str(launch)], cwd=ROOT, env=env, capture_output=True, text=True,
+                          timeout=TIMEOUT)
+    assert done.returncode == 1, done.stdout[-2000:] + done.stderr[-2000:]
+    last = done.stderr.strip().splitlines()
+    assert 'could not start a node of type ekf_dqn_sim/no_such_node' in done.stderr
+    assert 'Cannot locate node of type [no_such_node]' in last[-1]
+
+
 def test_a_normal_end_reads_as_one_and_a_hard_kill_loses_no_episode(env):
     # A clean one-episode run: exit 0, no red "REQUIRED process has died" banner.
     code, out = run(env, ALGO='dqn', RUN='one', EPISODES='1')

@@ -99,6 +99,23 @@ def test_killed_learner_interrupted_learner_and_other_failures():
     assert bad_arg.explanation(roslaunch_code=1)[-1].startswith('  RLException: unused args')
 
 
+def test_a_node_roslaunch_cannot_start_stops_the_launch_and_is_the_error():
+    cannot = ('\x1b[31mERROR: cannot launch node of type [ekf_dqn_learning/learner_node]: '
+              'Cannot locate node of type [learner_node] in package [ekf_dqn_learning]\x1b[0m\n')
+    watcher, _ = watch(['... logging to /root/.ros/log/x/roslaunch.log\n',
+                        '[simulator-2] started\n'])
+    assert not watcher.should_stop
+    watcher.feed(cannot)
+    assert watcher.should_stop
+    # Stopped by the watcher's SIGINT: the launch failed, it was not interrupted.
+    for line in SHUTDOWN:
+        watcher.feed(line)
+    assert watcher.exit_code(roslaunch_code=0, interrupted=True) == 1
+    lines = watcher.explanation(roslaunch_code=0, interrupted=True)
+    assert 'ekf_dqn_learning/learner_node' in lines[0]
+    assert 'Cannot locate node of type [learner_node]' in lines[-1]
+
+
 def test_explain_log_reads_a_saved_log(tmp_path):
     path = tmp_path / 'launch.log'
     path.write_text(SIM_FATAL + '\n' + ''.join(banner(

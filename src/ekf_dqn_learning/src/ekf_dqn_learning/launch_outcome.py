@@ -29,6 +29,9 @@ NOT_REQUIRED = re.compile(r'^\[([^\]]+)\] process has (died|finished cleanly)')
 # rosconsole / rospy messages, and roslaunch's own errors (a bad launch argument).
 ERROR = re.compile(r'\[(ERROR|FATAL)\]|^(RLException|ERROR):')
 TRACEBACK = 'Traceback (most recent call last):'
+# roslaunch could not start a node (its package or executable is missing) and runs on without
+# it: the launch can never end by itself.
+CANNOT_LAUNCH = re.compile(r'cannot launch node of type \[([^\]]+)\]')
 LAUNCH_START = '... logging to '  # roslaunch's first line
 
 # An absolute path with a `.` or `..` component.
@@ -71,6 +74,7 @@ class LaunchWatcher:
         self.errors = []           # error lines before the first required death
         self._banner = None
         self._traceback = False
+        self.unlaunchable = None   # the node type roslaunch could not start
 
     def feed(self, line):
         """The lines to show for `line` (none while a banner is buffered)."""
@@ -92,6 +96,11 @@ class LaunchWatcher:
         self._note(text)
         return [line]
 
+    @property
+    def should_stop(self):
+        """True once the launch cannot succeed any more but roslaunch would run on."""
+        return self.unlaunchable is not None
+
     def finish(self):
         """Lines still buffered when the output ends."""
         return self._close_banner() if self._banner is not None else []
@@ -104,6 +113,9 @@ class LaunchWatcher:
                 self.other_failures.append((match.group(1), code))
         if self.required is not None:
             return  # what nodes print while being shut down is not why the launch ended
+        unlaunchable = CANNOT_LAUNCH.search(text)
+        if unlaunchable and self.unlaunchable is None:
+            self.unlaunchable = unlaunchable.group(1)
         if text.startswith(TRACEBACK):
             self._traceback = True
         elif self._traceback and text and not text.startswith(' '):
@@ -134,6 +146,8 @@ class LaunchWatcher:
     def exit_code(self, roslaunch_code=0, interrupted=False):
         """0 when the main node ended cleanly and nothing else failed, 130 when stopped by
         Ctrl-C / SIGTERM, 1 for any node failure (roslaunch's own code when it failed)."""
+        if self.unlaunchable is not None:
+            return FAILED  # stopped because of it, whatever roslaunch's code then
         if interrupted:
             return INTERRUPTED
         if roslaunch_code:
@@ -153,7 +167,10 @@ class LaunchWatcher:
         did not fail)."""
         if self.exit_code(roslaunch_code, interrupted) in (OK, INTERRUPTED):
             return []
-        if roslaunch_code:
+        if self.unlaunchable is not None:
+            lines = ['roslaunch could not start a node of type %s (stopped the launch)'
+                     % self.unlaunchable]
+        elif roslaunch_code:
             lines = ['roslaunch itself failed (exit code %d)' % roslaunch_code]
         elif self.required is None:
             lines = ['roslaunch ended without its required nodes ending it']
@@ -170,6 +187,9 @@ class LaunchWatcher:
     def _failed_node_last(self, errors):
         """The errors, the failed required node's own ones last (its messages start with
         its name: "simulator: ..."), so the one real error is the very last line."""
+        if self.unlaunchable is not None:
+            return [e for e in errors if not CANNOT_LAUNCH.search(e)] + [
+                e for e in errors if CANNOT_LAUNCH.search(e)]
         if self.required is None:
             return errors
         node = self.required[0].rsplit('-', 1)[0]
