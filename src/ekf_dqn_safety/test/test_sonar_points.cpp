@@ -79,7 +79,12 @@ TEST(SonarPoints, MalformedCloudsAreRefusedWithAReason) {
   Cloud short_data = cloudOf({{1.0f, 0.0f, 0.0f, 1.0f}});
   short_data.view.points = 2;  // says two points, holds one
   EXPECT_TRUE(sonarPoints(short_data.view, 2.5, &problem).empty());
-  EXPECT_NE(problem.find("16 bytes"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("points of 16 bytes"), std::string::npos) << problem;
+
+  Cloud forged = cloudOf({{1.0f, 0.0f, 0.0f, 1.0f}});
+  forged.view.points = std::numeric_limits<std::size_t>::max() / 8;  // x 16 would wrap around
+  EXPECT_TRUE(sonarPoints(forged.view, 2.5, &problem).empty());
+  EXPECT_NE(problem, "");
 
   Cloud big = cloudOf({{1.0f, 0.0f, 0.0f, 1.0f}});
   big.view.big_endian = true;

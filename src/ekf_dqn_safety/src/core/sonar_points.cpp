@@ -27,9 +27,10 @@ std::vector<PersonPoint> sonarPoints(const CloudView& m, double range, std::stri
     *problem = "sonar cloud is big-endian";
     return out;
   }
-  if (m.data == nullptr || m.size < m.points * m.point_step) {
-    *problem = "sonar cloud holds " + std::to_string(m.size) + " bytes, its " +
-               std::to_string(m.points) + " points need " + std::to_string(m.points * m.point_step);
+  // Divided, not multiplied: a forged width x height must not overflow past the check.
+  if (m.data == nullptr || m.points > m.size / m.point_step) {
+    *problem = "sonar cloud holds " + std::to_string(m.size) + " bytes, too few for its " +
+               std::to_string(m.points) + " points of " + std::to_string(m.point_step) + " bytes";
     return out;
   }
   for (std::size_t i = 0; i < m.points; ++i) {
