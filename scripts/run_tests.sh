@@ -36,7 +36,7 @@ section "gtest + rostest (catkin run_tests)"
 section "pytest (ROS-free modules)"
 /usr/bin/python3 -m pytest -q --junitxml="$results/pytest/pytest.xml" || status=1
 
-section "make reproduce in small (tests/reproduce_smoke_test.py: 4 short runs through the stack)"
+section "make reproduce in small (tests/reproduce_smoke_test.py: 5 short runs through the stack)"
 /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/reproduce_smoke_test.py \
   --junitxml="$results/pytest/reproduce_smoke.xml" || status=1
 

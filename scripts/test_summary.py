@@ -10,6 +10,7 @@ their times: a rostest (its wrapper's time), a gtest binary, a pytest file.
 """
 import glob
 import os
+import re
 import sys
 import xml.etree.ElementTree as ET
 
@@ -78,7 +79,9 @@ def unit_times(folder):
         except ET.ParseError:
             continue
         if base.startswith('rostest-'):
-            name = 'rostest ' + base[len('rostest-'):-len('.xml')]
+            # The system tests are registered by real path, which catkin mangles into the
+            # file name (`_work_repo_tests_safety_pass`): keep the part from `tests`.
+            name = 'rostest ' + re.sub(r'^.*_tests_', 'tests/', base[len('rostest-'):-len('.xml')])
             times[name] = times.get(name, 0.0) + _seconds(root)
             continue
         suites = [root] if root.tag == 'testsuite' else list(root.iter('testsuite'))
