@@ -10,42 +10,26 @@ import csv
 import json
 import os
 import signal
-import socket
-import subprocess
 import time
 
 import pytest
+from script_process import script_env, start_script
+from script_process import finish as finish_script
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TIMEOUT = 300.0  # wall s, a failure guard
-
-
-def free_port():
-    with socket.socket() as probe:
-        probe.bind(('', 0))
-        return probe.getsockname()[1]
 
 
 @pytest.fixture
 def env(tmp_path):
-    return dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % free_port(),
-                ROS_LOG_DIR=str(tmp_path / 'ros_log'), RUNS_ROOT=str(tmp_path / 'runs'),
-                PATH='/usr/bin:' + os.environ.get('PATH', ''), RTF='4')
+    return script_env(tmp_path, RTF='4')
 
 
 def start(env, **variables):
-    return subprocess.Popen(['scripts/demo.sh'], cwd=ROOT, env=dict(env, **variables),
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            start_new_session=True)
+    return start_script('scripts/demo.sh', env, **variables)
 
 
 def finish(proc, timeout=TIMEOUT):
-    try:
-        out, _ = proc.communicate(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        out, _ = proc.communicate()
-    return proc.returncode, out
+    return finish_script(proc, timeout)
 
 
 def folder(env, name='demo'):

@@ -8,24 +8,15 @@ master on a free port).
 
 import csv
 import json
-import os
-import socket
 import subprocess
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from script_process import ROOT, script_env
+
 TIMEOUT = 600.0
 
 
-def free_port():
-    with socket.socket() as probe:
-        probe.bind(('', 0))
-        return probe.getsockname()[1]
-
-
 def test_make_report_reads_what_make_run_records(tmp_path):
-    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % free_port(),
-               ROS_LOG_DIR=str(tmp_path / 'ros_log'), RUNS_ROOT=str(tmp_path / 'runs'),
-               PATH='/usr/bin:' + os.environ.get('PATH', ''))
+    env = script_env(tmp_path)
     recording = dict(env, EPISODES='3', RECORD='1', RUN='recorded')
     run = subprocess.run(['scripts/run.sh'], cwd=ROOT, env=recording,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
