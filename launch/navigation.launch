@@ -27,6 +27,7 @@
        doc="true: the camera safety node gates the learner's command (nav/cmd_vel -> cmd_vel)"/>
   <arg name="safety_enabled" default="true" doc="false: the safety node passes every command"/>
   <arg name="safety_clear_frames" default="" doc="safety node ~clear_frames; empty: its config's"/>
+  <arg name="safety_params" default="" doc="YAML of safety node keys overriding config/safety/safety_node.yaml's"/>
   <arg name="safety_locator" default="" doc="safety node ~locator (near | columns | ssd | hog); empty: its config's"/>
   <arg name="safety_model" default="$(find ekf_dqn_safety)/models/person_near.yaml"
        doc="safety node ~model (near / columns: the model's .yaml)"/>
@@ -48,6 +49,7 @@
   <include if="$(arg safety)" file="$(dirname)/safety.launch">
     <arg name="enabled" value="$(arg safety_enabled)"/>
     <arg name="clear_frames" value="$(arg safety_clear_frames)"/>
+    <arg name="params" value="$(arg safety_params)"/>
     <arg name="locator" value="$(arg safety_locator)"/>
     <arg name="model" value="$(arg safety_model)"/>
     <arg name="config_dir" value="$(arg config_dir)"/>

@@ -10,11 +10,13 @@
        doc="ssd: the folder of ssdlite_person.pbtxt and ssdlite_person/ (scripts/fetch_ssd_model.sh)"/>
   <arg name="config_dir" default="$(dirname)/../config"/>
   <arg name="clear_frames" default="" doc="overrides config/safety/safety_node.yaml"/>
+  <arg name="params" default="" doc="a YAML file of keys that override config/safety/safety_node.yaml's (studies)"/>
   <arg name="output" default="log"/>
 
   <node pkg="ekf_dqn_safety" type="safety_node" name="safety" output="$(arg output)"
         required="true">
     <rosparam file="$(arg config_dir)/safety/safety_node.yaml" command="load"/>
+    <rosparam if="$(eval arg('params') != '')" file="$(arg params)" command="load"/>
     <param name="enabled" value="$(arg enabled)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="model" value="$(arg model)"/>

@@ -23,6 +23,8 @@ import subprocess
 import sys
 import time
 
+import yaml
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'scripts'))
@@ -75,6 +77,9 @@ class EvalTask:
         self.seed = scenario.eval_seed + seed
         self.episodes = policy.episodes_on(scenario)
         self.args = scenario_args(suite, scenario)
+        params = suite.safety_params_path()
+        if params and setting == 'safety_on':
+            self.args.append('safety_params:=%s' % params)
         self.what = self.left()
 
     def left(self):
@@ -94,6 +99,15 @@ class EvalTask:
         m = ss.cell_metrics(rows)
         return 'success %.0f%%, person contacts %d (robot-caused %d)' % (
             m['success_rate'], m['person_contacts'], m['robot_caused_contacts'])
+
+
+def write_safety_params(suite):
+    """The suite's safety node overrides into the file its evaluations load."""
+    path = suite.safety_params_path()
+    if path:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, 'w') as stream:
+            yaml.safe_dump(suite.safety_params, stream, sort_keys=True)
 
 
 def compose_worlds(suite):
@@ -128,6 +142,7 @@ def main(argv=None):
         return 0
     if not args.report_only:
         compose_worlds(suite)
+        write_safety_params(suite)
         # Policy by policy, so the first policy's table is complete before the next trains.
         for p in suite.policies:
             train = [TrainTask(suite, p, seed) for seed in p.seeds]
@@ -176,9 +191,11 @@ def write_report(suite, argv):
     training = policy_training(suite)
     command = ' '.join(['scripts/safety_suite.py'] + list(sys.argv[1:] if argv is None else argv))
     figures = os.path.join(suite.results, 'safety_suite')
-    os.makedirs(figures, exist_ok=True)
-    figure_paths = {s.name: scenario_figure(suite, s, results, os.path.join(
-        figures, s.name + '.png')) for s in suite.scenarios}
+    if not suite.shared_root:
+        os.makedirs(figures, exist_ok=True)
+    # A study variant (it shares a root) keeps its numbers, not a figure per scenario.
+    figure_paths = {} if suite.shared_root else {s.name: scenario_figure(
+        suite, s, results, os.path.join(figures, s.name + '.png')) for s in suite.scenarios}
     data = ss.summary_json(suite, results, suite.policies[0].name, command, ROOT)
     data['training'] = training
     with open(os.path.join(suite.results, 'safety_suite.json'), 'w') as stream:

@@ -50,7 +50,7 @@ def scenario_section(suite, scenario, results, figure):
                      % (p.name, change(c['person_contact_reduction_pct'], c['person_contact_p']),
                         change(c['robot_caused_reduction_pct'], c['robot_caused_p']),
                         c['success_change_points'], low, high, c['success_p']))
-    lines += ['', '![%s](%s)' % (scenario.name, figure), '']
+    lines += ['', '![%s](%s)' % (scenario.name, figure), ''] if figure else ['']
     return '\n'.join(lines)
 
 
@@ -103,5 +103,5 @@ def markdown(suite, results, training, figures, command):
               summary_table(suite, results), '',
               '## The policies', '', training_table(suite, training), '',
               '## Scenario by scenario', '']
-    parts += [scenario_section(suite, s, results, figures[s.name]) for s in suite.scenarios]
+    parts += [scenario_section(suite, s, results, figures.get(s.name)) for s in suite.scenarios]
     return '\n'.join(parts) + '\n'

@@ -120,6 +120,27 @@ TEST(Ssm, BacksAwayFromSomeoneClosingInWhenAllowed) {
   EXPECT_EQ(decide(kForward, {person(0.5, 0.0, -0.4, 0.0), wall}, c).command.v, 0.0);
 }
 
+TEST(Ssm, EscapeDrivesOnWhenThatLeavesMoreRoomThanStopping) {
+  // Lockstep's reaction time: a command holds for the 0.5 s control tick. A walker comes
+  // down the robot's right side at 1 m/s toward its rear, drifting in at 0.3 m/s: every
+  // speed forward is closer to them at some instant than standing would be, yet standing
+  // leaves them less room overall.
+  SsmConfig c;
+  c.reaction_time = 0.5;
+  const Obstacle walker = person(0.30, -0.45, -1.0, 0.3);
+  const SsmDecision stop = decide(kForward, {walker}, c);
+  EXPECT_EQ(stop.command.v, 0.0);
+  EXPECT_NE(stop.reason.find("stopped"), std::string::npos) << stop.reason;
+  c.escape = true;
+  const SsmDecision on = decide(kForward, {walker}, c);
+  EXPECT_GT(on.command.v, 0.0);
+  EXPECT_NE(on.reason.find("driving on"), std::string::npos) << on.reason;
+  EXPECT_EQ(on.limiting, 1);
+  // Never into someone: a person standing straight ahead inside the distance still stops it.
+  const SsmDecision ahead = decide(kForward, {person(0.5, 0.0)}, c);
+  EXPECT_EQ(ahead.command.v, 0.0);
+}
+
 TEST(Ssm, PredictedSeparationFollowsBothMotions) {
   const SsmConfig c;
   // Standing still, a person 1 m ahead of the bumper walking in at 1 m/s for 0.1 s.

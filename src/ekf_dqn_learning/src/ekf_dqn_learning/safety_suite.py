@@ -25,7 +25,8 @@ from .safety_report import fisher_p, read_episodes
 SETTINGS = ('safety_off', 'safety_on')
 SETTING_TITLES = {'safety_off': 'safety node off', 'safety_on': 'safety node on'}
 _SCENARIO_KEYS = {'description', 'world', 'people', 'people_yield', 'eval_seed', 'episodes'}
-_SUITE_KEYS = {'description', 'runs_root', 'results', 'scenarios', 'policies'}
+_SUITE_KEYS = {'description', 'runs_root', 'results', 'scenarios', 'policies', 'shared_root',
+               'safety_params'}
 _POLICY_KEYS = {'name', 'label', 'algo', 'seeds', 'episodes', 'scenario', 'safety',
                 'eval_episodes'}
 
@@ -65,6 +66,10 @@ class Suite:
     description: str = ''
     scenarios: List[Scenario] = field(default_factory=list)
     policies: List[Policy] = field(default_factory=list)
+    # A study of the safety node's parameters shares the policies and the node-off
+    # evaluations (which no node parameter changes) of `shared_root`; '' : runs_root.
+    shared_root: str = ''
+    safety_params: dict = field(default_factory=dict)  # overrides config/safety/safety_node.yaml
 
     def scenario(self, name):
         for s in self.scenarios:
@@ -77,11 +82,16 @@ class Suite:
         return os.path.join(self.runs_root, 'worlds', scenario.name + '.yaml')
 
     def policy_dir(self, policy, seed):
-        return os.path.join(self.runs_root, 'policies', '%s_seed%d' % (policy.name, seed))
+        return os.path.join(self.shared_root or self.runs_root, 'policies',
+                            '%s_seed%d' % (policy.name, seed))
 
     def eval_dir(self, scenario, policy, seed, setting):
-        return os.path.join(self.runs_root, scenario.name, '%s_seed%d' % (policy.name, seed),
-                            setting)
+        root = self.shared_root if setting == 'safety_off' and self.shared_root else self.runs_root
+        return os.path.join(root, scenario.name, '%s_seed%d' % (policy.name, seed), setting)
+
+    def safety_params_path(self):
+        """The node's overrides as the launch loads them; None when there are none."""
+        return os.path.join(self.runs_root, 'safety_params.yaml') if self.safety_params else None
 
 
 def _is_int(value):
@@ -133,6 +143,13 @@ def load_suite(path, root):
                   runs_root=os.path.join(root, str(data.get('runs_root', 'runs/safety_suite'))),
                   results=os.path.join(root, str(data.get('results', 'docs/results'))),
                   description=str(data.get('description', '')))
+    if 'shared_root' in data:
+        suite.shared_root = os.path.join(root, str(data['shared_root']))
+    params = data.get('safety_params', {})
+    if not isinstance(params, dict):
+        raise ConfigError(path, 'must be a mapping of safety node keys (config/safety/'
+                          'safety_node.yaml format)', key='safety_params')
+    suite.safety_params = params
     names = data.get('scenarios')
     if not isinstance(names, list) or not names or len(set(map(str, names))) != len(names):
         raise ConfigError(path, 'needs a list of distinct scenario names', key='scenarios')

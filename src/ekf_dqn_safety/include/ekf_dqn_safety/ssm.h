@@ -45,6 +45,12 @@ struct SsmConfig {
   double time_step = 0.05;       // s between predicted poses
   int speed_steps = 20;          // the command is scaled by k / speed_steps, k = speed_steps..0
   double back_away_speed = 0.0;  // m/s; > 0: back away from someone closing in when stopped
+  // When every speed of the learner's command is refused: false stops (or turns in place,
+  // or backs away); true takes whichever motion leaves the most room to everyone over the
+  // protective time (the learner's command at some speed, backing away, turning in place,
+  // standing still), moving only when that beats standing by more than `slack`: a blind
+  // walker on course for a standing robot is better let pass by driving on.
+  bool escape = false;
   double robot_length = 0.455, robot_width = 0.381;  // m, body box centred on base_link
 };
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <stdexcept>
 
 namespace ekf_dqn_safety {
@@ -65,6 +67,19 @@ double required(const Obstacle& o, const SsmConfig& c) {
   return o.kind == ObstacleKind::kPerson ? c.person_separation : c.unknown_separation;
 }
 
+// The smallest margin, separation minus the distance required, over every obstacle and
+// instant of the window, and the obstacle that sets it.
+std::pair<double, int> margin(const Twist2D& cmd, const std::vector<Obstacle>& around,
+                              double horizon, const SsmConfig& c, std::vector<double>& s) {
+  std::pair<double, int> worst{std::numeric_limits<double>::infinity(), -1};
+  for (size_t i = 0; i < around.size(); ++i) {
+    separations(cmd, around[i], horizon, c, s);
+    const double m = *std::min_element(s.begin(), s.end()) - required(around[i], c);
+    if (m < worst.first) worst = {m, static_cast<int>(i)};
+  }
+  return worst;
+}
+
 }  // namespace
 
 std::string obstacleLabel(const Obstacle& o) {
@@ -112,6 +127,54 @@ static Obstacle assumed(const Obstacle& o, const SsmConfig& c) {
   a.vx += extra * ux;
   a.vy += extra * uy;
   return a;
+}
+
+// Every speed of the learner's command was refused (`limiting` refused the slowest): the
+// motion that leaves the most room, judged over the same window. Standing still is the
+// default; a translation must beat it by `slack`, a turn in place may not lose more.
+static SsmDecision escapeDecision(const Twist2D& wanted, const std::vector<Obstacle>& around,
+                                  double horizon, int limiting, const SsmConfig& c) {
+  std::vector<double> s;
+  if (c.back_away_speed > 0.0)
+    horizon = std::max(horizon, c.reaction_time + c.back_away_speed / c.decel);
+  const double still = margin({}, around, horizon, c, s).first;
+  SsmDecision d;
+  d.scale = 0.0;
+  d.limiting = around[static_cast<size_t>(limiting)].id;
+  const std::string from = obstacleLabel(around[static_cast<size_t>(limiting)]);
+  double best = still + c.slack;
+  for (int k = c.speed_steps; k > 0; --k) {
+    const double scale = static_cast<double>(k) / c.speed_steps;
+    const Twist2D cmd{wanted.v * scale, wanted.omega * scale};
+    if (cmd.v == 0.0) break;  // a turn in place, judged below
+    const double m = margin(cmd, around, horizon, c, s).first;
+    if (m > best) {
+      best = m;
+      d.command = cmd;
+      d.scale = scale;
+      d.reason = "driving on, clear of " + from;
+    }
+  }
+  if (c.back_away_speed > 0.0) {
+    const Twist2D back{-c.back_away_speed, 0.0};
+    const double m = margin(back, around, horizon, c, s).first;
+    if (m > best) {
+      best = m;
+      d.command = back;
+      d.scale = 0.0;
+      d.reason = "backing away from " + from;
+    }
+  }
+  if (!d.reason.empty()) return d;
+  if (wanted.omega != 0.0 && margin({0.0, wanted.omega}, around, horizon, c, s).first >=
+                                 still - c.slack) {
+    d.command = {0.0, wanted.omega};
+    d.reason = "turning in place, away from " + from;
+    return d;
+  }
+  d.command = {};
+  d.reason = "stopped for " + from;
+  return d;
 }
 
 SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, const SsmConfig& c) {
@@ -165,6 +228,7 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
   d.scale = 0.0;
   d.limiting = around[limiting].id;
   const Obstacle& o = around[limiting];
+  if (c.escape) return escapeDecision(wanted, around, horizon, limiting, c);
   if (wanted.omega != 0.0 && blocker({0.0, wanted.omega}) < 0) {
     d.command = {0.0, wanted.omega};
     d.reason = "turning in place, away from " + obstacleLabel(o);
