@@ -80,6 +80,9 @@ class EvalTask:
         params = suite.safety_params_path()
         if params and setting == 'safety_on':
             self.args.append('safety_params:=%s' % params)
+        if suite.locator and setting == 'safety_on':
+            self.args += ['safety_locator:=%s' % suite.locator, 'safety_model:=%s' % os.path.join(
+                ROOT, 'src', 'ekf_dqn_safety', 'models', ss.LOCATOR_MODELS[suite.locator])]
         self.what = self.left()
 
     def left(self):
@@ -191,8 +194,7 @@ def write_report(suite, argv):
     training = policy_training(suite)
     command = ' '.join(['scripts/safety_suite.py'] + list(sys.argv[1:] if argv is None else argv))
     figures = os.path.join(suite.results, 'safety_suite')
-    if not suite.shared_root:
-        os.makedirs(figures, exist_ok=True)
+    os.makedirs(figures if not suite.shared_root else suite.results, exist_ok=True)
     # A study variant (it shares a root) keeps its numbers, not a figure per scenario.
     figure_paths = {} if suite.shared_root else {s.name: scenario_figure(
         suite, s, results, os.path.join(figures, s.name + '.png')) for s in suite.scenarios}

@@ -54,6 +54,45 @@ def test_bad_scenarios_are_refused_by_name(tmp_path, text, key):
         assert key in str(err.value)
 
 
+STUDY = os.path.join(ROOT, 'config', 'experiments', 'safety_study')
+
+
+def test_study_variants_share_policies_and_node_off_runs():
+    base = ss.load_suite(os.path.join(STUDY, 'baseline.yaml'), ROOT)
+    variant = ss.load_suite(os.path.join(STUDY, 'approach0.yaml'), ROOT)
+    assert base.safety_params == {} and base.safety_params_path() is None
+    assert variant.safety_params == {'ssm': {'person_approach_speed': 0.0}}
+    assert variant.safety_params_path().startswith(variant.runs_root)
+    scenario, policy = variant.scenarios[0], variant.policies[0]
+    seed = policy.seeds[0]
+    assert variant.policy_dir(policy, seed) == base.policy_dir(policy, seed)
+    assert variant.eval_dir(scenario, policy, seed, 'safety_off') == \
+        base.eval_dir(scenario, policy, seed, 'safety_off')
+    assert variant.eval_dir(scenario, policy, seed, 'safety_on') != \
+        base.eval_dir(scenario, policy, seed, 'safety_on')
+    # The study keeps to the study seeds, apart from the report seeds of the suite.
+    assert not set(policy.seeds) & set(ss.load_suite(SUITE, ROOT).policies[0].seeds)
+
+
+def test_the_main_suite_keeps_everything_under_its_runs_root():
+    suite = ss.load_suite(SUITE, ROOT)
+    p = suite.policies[0]
+    for path in (suite.policy_dir(p, 0), suite.eval_dir(suite.scenarios[0], p, 0, 'safety_off')):
+        assert path.startswith(suite.runs_root)
+
+
+@pytest.mark.parametrize('extra, key', [
+    ('safety_params: [1, 2]\n', 'safety_params'),
+    ('locator: ssd\n', 'locator'),
+])
+def test_bad_study_keys_are_refused_by_name(tmp_path, extra, key):
+    path = tmp_path / 'study.yaml'
+    path.write_text(open(os.path.join(STUDY, 'baseline.yaml')).read() + extra)
+    with pytest.raises(ConfigError) as err:
+        ss.load_suite(str(path), ROOT)
+    assert key in str(err.value)
+
+
 def rows(n, contacts=0, caused=0, success=0, separation=0.5):
     out = []
     for i in range(n):

@@ -137,8 +137,24 @@ TEST(Ssm, EscapeDrivesOnWhenThatLeavesMoreRoomThanStopping) {
   EXPECT_NE(on.reason.find("driving on"), std::string::npos) << on.reason;
   EXPECT_EQ(on.limiting, 1);
   // Never into someone: a person standing straight ahead inside the distance still stops it.
-  const SsmDecision ahead = decide(kForward, {person(0.5, 0.0)}, c);
+  const SsmDecision ahead = decide(kForward, {person(0.45, 0.0)}, c);
   EXPECT_EQ(ahead.command.v, 0.0);
+}
+
+TEST(Ssm, LookAheadWaitsForAWalkerAboutToCrossTheRoute) {
+  // 0.8 m ahead and 1 m to the right, walking across the route at 0.5 m/s: standing, the
+  // robot lets them pass 0.57 m ahead of its bumper; driving on, it meets them in 2 s.
+  SsmConfig c;
+  const Obstacle walker = person(0.8, -1.0, 0.0, 0.5);
+  EXPECT_EQ(decide(kForward, {walker}, c).scale, 1.0);  // nothing within the protective time
+  c.lookahead = 2.5;
+  const SsmDecision d = decide(kForward, {walker}, c);
+  EXPECT_LT(d.scale, 1.0);
+  EXPECT_EQ(d.limiting, 1);
+  // The same walker going away from the route does not slow it.
+  EXPECT_EQ(decide(kForward, {person(0.8, -1.0, 0.0, -0.5)}, c).scale, 1.0);
+  c.lookahead = -1.0;
+  EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
 }
 
 TEST(Ssm, PredictedSeparationFollowsBothMotions) {

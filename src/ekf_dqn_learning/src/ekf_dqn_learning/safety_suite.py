@@ -26,7 +26,10 @@ SETTINGS = ('safety_off', 'safety_on')
 SETTING_TITLES = {'safety_off': 'safety node off', 'safety_on': 'safety node on'}
 _SCENARIO_KEYS = {'description', 'world', 'people', 'people_yield', 'eval_seed', 'episodes'}
 _SUITE_KEYS = {'description', 'runs_root', 'results', 'scenarios', 'policies', 'shared_root',
-               'safety_params'}
+               'safety_params', 'locator'}
+# The perception backends the suite can evaluate, and the model each one loads (ssd and hog
+# see real people; a suite of capsule people has no use for them).
+LOCATOR_MODELS = {'near': 'person_near.yaml', 'columns': 'person_columns.yaml'}
 _POLICY_KEYS = {'name', 'label', 'algo', 'seeds', 'episodes', 'scenario', 'safety',
                 'eval_episodes'}
 
@@ -70,6 +73,7 @@ class Suite:
     # evaluations (which no node parameter changes) of `shared_root`; '' : runs_root.
     shared_root: str = ''
     safety_params: dict = field(default_factory=dict)  # overrides config/safety/safety_node.yaml
+    locator: str = ''  # the safety node's perception backend; '': its config's
 
     def scenario(self, name):
         for s in self.scenarios:
@@ -150,6 +154,10 @@ def load_suite(path, root):
         raise ConfigError(path, 'must be a mapping of safety node keys (config/safety/'
                           'safety_node.yaml format)', key='safety_params')
     suite.safety_params = params
+    locator = data.get('locator', '')
+    if locator and locator not in LOCATOR_MODELS:
+        raise ConfigError(path, 'must be one of %s' % sorted(LOCATOR_MODELS), key='locator')
+    suite.locator = locator
     names = data.get('scenarios')
     if not isinstance(names, list) or not names or len(set(map(str, names))) != len(names):
         raise ConfigError(path, 'needs a list of distinct scenario names', key='scenarios')

@@ -51,6 +51,11 @@ struct SsmConfig {
   // standing still), moving only when that beats standing by more than `slack`: a blind
   // walker on course for a standing robot is better let pass by driving on.
   bool escape = false;
+  // s; > 0: a command is also refused when keeping it this long (the learner's intent, not
+  // braked) would bring someone closer than the protective distance where standing still
+  // would not: a walker on course to cross the route is waited for before the robot enters
+  // their path, instead of being met there when it is too late to get out of the way.
+  double lookahead = 0.0;
   double robot_length = 0.455, robot_width = 0.381;  // m, body box centred on base_link
 };
 

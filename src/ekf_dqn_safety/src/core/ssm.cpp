@@ -36,15 +36,17 @@ double bodyDistance(double px, double py, double x, double y, double theta, cons
 // Surface distance between the body and the obstacle at t = 0, dt, ..., horizon while the
 // robot follows `cmd` for the reaction time and then brakes, and the obstacle walks on; into
 // `out`, whose storage a caller reuses across candidates and obstacles.
-void separations(const Twist2D& cmd, const Obstacle& o, double horizon, const SsmConfig& c,
-                 std::vector<double>& out) {
+// The command is held for `hold` seconds (the reaction time; or the whole look-ahead, when
+// the learner is assumed to keep its command), then braked.
+void separations(const Twist2D& cmd, const Obstacle& o, double horizon, double hold,
+                 const SsmConfig& c, std::vector<double>& out) {
   const double stop = stopTime(cmd, c);
   const int n = static_cast<int>(std::ceil(horizon / c.time_step - 1e-9));
   out.clear();
   out.push_back(bodyDistance(o.x, o.y, 0.0, 0.0, 0.0, c));
   for (int i = 1; i <= n; ++i) {
     const double t = std::min(i * c.time_step, horizon);
-    const double g = commandSeconds(t, c.reaction_time, stop);
+    const double g = commandSeconds(t, hold, stop);
     const double theta = cmd.omega * g;
     double x = cmd.v * g, y = 0.0;
     if (std::abs(cmd.omega) > 1e-9) {
@@ -56,11 +58,28 @@ void separations(const Twist2D& cmd, const Obstacle& o, double horizon, const Ss
   }
 }
 
+void separations(const Twist2D& cmd, const Obstacle& o, double horizon, const SsmConfig& c,
+                 std::vector<double>& out) {
+  separations(cmd, o, horizon, c.reaction_time, c, out);
+}
+
 std::vector<double> separations(const Twist2D& cmd, const Obstacle& o, double horizon,
                                 const SsmConfig& c) {
   std::vector<double> out;
   separations(cmd, o, horizon, c, out);
   return out;
+}
+
+// Whether `cmd` brings obstacle `o` closer than `need` at an instant where standing still
+// (`standing`, the same instants) would keep it farther, up to the instant they would touch
+// a standing robot: after it a straight-line prediction walks them through the body.
+bool closerThanStanding(const std::vector<double>& s, const std::vector<double>& standing,
+                        double need, double slack) {
+  for (size_t k = 0; k < s.size(); ++k) {
+    if (s[k] < need && s[k] < standing[k] - slack) return true;
+    if (standing[k] <= 0.0) break;
+  }
+  return false;
 }
 
 double required(const Obstacle& o, const SsmConfig& c) {
@@ -105,6 +124,7 @@ void checkSsmConfig(const SsmConfig& c) {
   need(c.slack >= 0.0 && c.slack < 0.2, "slack", "in [0, 0.2) m");
   need(c.time_step > 0.0 && c.time_step <= 0.5, "time_step", "in (0, 0.5] s");
   need(c.speed_steps >= 1 && c.speed_steps <= 1000, "speed_steps", "in [1, 1000]");
+  need(c.lookahead >= 0.0 && c.lookahead <= 10.0, "lookahead", "in [0, 10] s");
   need(c.back_away_speed >= 0.0 && c.back_away_speed <= 1.0, "back_away_speed", "in [0, 1] m/s");
   need(c.robot_length > 0.0 && c.robot_width > 0.0, "robot_length/robot_width", "> 0 m");
 }
@@ -191,21 +211,23 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
   // Turning in place may sweep a corner `slack` closer; a translation may not come closer
   // at all, or the robot would creep into a person a little every tick.
   const double horizon = c.reaction_time + stopTime(wanted, c);
-  std::vector<std::vector<double>> standing(around.size());
-  for (size_t i = 0; i < around.size(); ++i) standing[i] = separations({}, around[i], horizon, c);
-  // The obstacle that rules out a candidate, or -1 when the candidate is allowed.
+  std::vector<std::vector<double>> standing(around.size()), standing_long(around.size());
+  for (size_t i = 0; i < around.size(); ++i) {
+    standing[i] = separations({}, around[i], horizon, c);
+    if (c.lookahead > 0.0) standing_long[i] = separations({}, around[i], c.lookahead, c);
+  }
+  // The obstacle that rules out a candidate, or -1 when the candidate is allowed: over the
+  // protective time, and, with a look-ahead, over the command kept that long.
   std::vector<double> s;
   auto blocker = [&](const Twist2D& cmd) {
     const double slack = cmd.v == 0.0 ? c.slack : 1e-9;
     for (size_t i = 0; i < around.size(); ++i) {
-      separations(cmd, around[i], horizon, c, s);
       const double need = required(around[i], c);
-      // Up to the instant they would touch a standing robot: a straight-line prediction
-      // after that walks them through the body.
-      for (size_t k = 0; k < s.size(); ++k) {
-        if (s[k] < need && s[k] < standing[i][k] - slack) return static_cast<int>(i);
-        if (standing[i][k] <= 0.0) break;
-      }
+      separations(cmd, around[i], horizon, c, s);
+      if (closerThanStanding(s, standing[i], need, slack)) return static_cast<int>(i);
+      if (c.lookahead <= 0.0) continue;
+      separations(cmd, around[i], c.lookahead, c.lookahead, c, s);
+      if (closerThanStanding(s, standing_long[i], need, slack)) return static_cast<int>(i);
     }
     return -1;
   };
