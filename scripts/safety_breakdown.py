@@ -9,13 +9,33 @@ success, a timeout, a contact with a person or a wall collision.
 
 It answers "why did the robot time out with the node on": ticks stopped for a person who
 stands beside the route read differently from ticks stopped for sonar returns off a wall.
+A second table says, for every episode that ended on a person, where that person was at the
+touch (ground truth, logged for metrics: in front within the camera's half field of view,
+beside, behind) and what the node did in the tick before.
 """
 import argparse
 import collections
+import math
 import os
 import sys
 
 OUTCOMES = {1: 'success', 2: 'wall collision', 3: 'person contact', 4: 'timeout'}
+HALF_FOV_DEG = 28.5  # config/sensors.yaml's camera, 57 degrees
+
+
+def sector(bearing_deg):
+    """Where a person is from the robot's heading: front, side or back."""
+    b = abs(bearing_deg)
+    return 'front' if b <= HALF_FOV_DEG else ('side' if b <= 135.0 else 'back')
+
+
+def nearest_bearing(odom, people):
+    """Bearing in degrees, from the robot's heading, of the person nearest the robot."""
+    p, q = odom.pose.pose.position, odom.pose.pose.orientation
+    yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+    best = min(people.people, key=lambda h: math.hypot(h.position.x - p.x, h.position.y - p.y))
+    bearing = math.atan2(best.position.y - p.y, best.position.x - p.x) - yaw
+    return math.degrees(math.atan2(math.sin(bearing), math.cos(bearing)))
 
 
 def decision(reason):
@@ -28,27 +48,47 @@ def decision(reason):
 
 
 def episodes_of(bag_path):
-    """Per episode: its outcome and a Counter of decision categories over its ticks (a
-    decision and a tick are paired by their stamp, t_k)."""
+    """Per episode: its outcome, a Counter of decision categories over its ticks (a decision
+    and a tick are paired by their stamp, t_k) and, when it ended on a person, where they
+    were and the node's decision of the tick before."""
     import rosbag
 
-    reasons, ticks = {}, []
+    reasons, ticks, odom, people = {}, [], {}, {}
+    topics = ['safety/status', 'mission/status', 'ground_truth/odom', 'ground_truth/people']
     with rosbag.Bag(bag_path) as bag:
-        for topic, msg, _ in bag.read_messages(topics=['safety/status', 'mission/status',
-                                                       '/safety/status', '/mission/status']):
+        for topic, msg, _ in bag.read_messages(topics=topics + ['/' + t for t in topics]):
             stamp = msg.header.stamp.to_nsec()
-            if topic.endswith('safety/status'):
+            topic = topic.lstrip('/')
+            if topic == 'safety/status':
                 reasons[stamp] = msg.reason
-            else:
+            elif topic == 'mission/status':
                 ticks.append((stamp, msg.episode, msg.done, msg.termination))
+            elif topic == 'ground_truth/odom':
+                odom[stamp] = msg
+            else:
+                people[stamp] = msg
     out = collections.OrderedDict()
+    last = None
     for stamp, episode, done, termination in ticks:
-        entry = out.setdefault(episode, {'outcome': None, 'ticks': collections.Counter()})
+        entry = out.setdefault(episode, {'outcome': None, 'ticks': collections.Counter(),
+                                         'contact': None})
         if done:
             entry['outcome'] = OUTCOMES.get(termination, 'other')
+            if termination == 3 and stamp in odom and stamp in people and people[stamp].people:
+                entry['contact'] = (sector(nearest_bearing(odom[stamp], people[stamp])),
+                                    decision(reasons.get(last, '')))
         elif stamp in reasons:
             entry['ticks'][decision(reasons[stamp])] += 1
+            last = stamp
     return [e for e in out.values() if e['outcome']]
+
+
+def contact_table(episodes):
+    counts = collections.Counter(e['contact'] for e in episodes if e['contact'])
+    lines = ['| the person was | the node in the tick before | contacts |', '|---|---|---|']
+    for (where, what), n in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])):
+        lines.append('| %s | %s | %d |' % (where, what, n))
+    return '\n'.join(lines)
 
 
 def table(episodes):
@@ -81,6 +121,9 @@ def main(argv=None):
             return 1
         episodes += episodes_of(bag)
     print(table(episodes))
+    if any(e['contact'] for e in episodes):
+        print()
+        print(contact_table(episodes))
     return 0
 
 

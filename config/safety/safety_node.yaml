@@ -25,11 +25,13 @@ ssm:                  # speed and separation monitoring
   decel: 0.5          # m/s^2 of braking counted on (the P3-DX brakes harder)
   person_separation: 0.25   # m kept to a camera-labelled person: intrusion 0.1 + detection 0.13 + robot pose 0.02
   unknown_separation: 0.15  # m kept to an unlabelled sonar return: intrusion 0.1 + sonar 0.03 + pose 0.02
-  person_approach_speed: 0.5  # m/s a person is assumed to close in at least (they may turn toward the robot)
+  person_approach_speed: 0.0  # m/s a person is assumed to close in at least; 0: their tracked velocity (study: docs/results/safety_study/study.md)
   slack: 0.02         # m a turn in place may sweep a corner closer
   time_step: 0.05     # s between predicted poses
   speed_steps: 20     # commands tried: the learner's times 20/20, 19/20, ..., 1/20
   back_away_speed: 0.0  # m/s; > 0 lets the robot reverse away from someone closing in
+  escape: false       # true: when every speed is refused, the motion that leaves the most room
+  lookahead: 0.0      # s; > 0: also refuse a command that, kept this long, meets someone
   robot_length: 0.455 # m, the body box (config/robot.yaml)
   robot_width: 0.381
 tracks:

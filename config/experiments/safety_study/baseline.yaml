@@ -1,12 +1,15 @@
 # The safety node's parameter study (scripts/safety_study_report.py): the suite's six
 # scenarios on the study seeds 100-102 (policies trained on the empty track with the default
 # EKF-DQN(1) config; evaluation seeds 100-102, apart from the report's 0-4). One variant per
-# file, each one change from this baseline (the node's defaults); all variants share the
-# policies and the node-off evaluations of runs/safety_study.
-description: safety node study, baseline (the defaults of config/safety/safety_node.yaml)
+# file, each one change from this baseline (the node's defaults before the study) or from
+# the variant its name starts with (approach0_*); all variants share the policies and the
+# node-off evaluations of runs/safety_study. config/safety/safety_node.yaml's defaults
+# come from this study.
+description: safety node study, baseline (the node's defaults before the study, person_approach_speed 0.5 m/s)
 runs_root: runs/safety_study/baseline
 shared_root: runs/safety_study
 results: docs/results/safety_study/baseline
+safety_params: {ssm: {person_approach_speed: 0.5}}
 scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
 policies:
   - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [100, 101, 102]}

@@ -60,7 +60,7 @@ STUDY = os.path.join(ROOT, 'config', 'experiments', 'safety_study')
 def test_study_variants_share_policies_and_node_off_runs():
     base = ss.load_suite(os.path.join(STUDY, 'baseline.yaml'), ROOT)
     variant = ss.load_suite(os.path.join(STUDY, 'approach0.yaml'), ROOT)
-    assert base.safety_params == {} and base.safety_params_path() is None
+    assert base.safety_params == {'ssm': {'person_approach_speed': 0.5}}
     assert variant.safety_params == {'ssm': {'person_approach_speed': 0.0}}
     assert variant.safety_params_path().startswith(variant.runs_root)
     scenario, policy = variant.scenarios[0], variant.policies[0]

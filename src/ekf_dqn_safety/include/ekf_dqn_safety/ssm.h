@@ -37,10 +37,11 @@ struct SsmConfig {
   double decel = 0.5;  // m/s^2, braking the robot can count on (slower than it can brake)
   double person_separation = 0.25;   // m, C + Z_d + Z_r for camera-labelled people
   double unknown_separation = 0.15;  // m, the same for sonar returns no camera person explains
-  // m/s: a camera-labelled person, standing or walking past, may turn toward the robot at
-  // any moment; at least this closing speed is assumed (ISO/TS 15066 takes 1.6 m/s when
-  // nothing is known of the person's motion; a track knows more).
-  double person_approach_speed = 0.5;
+  // m/s: at least this closing speed is assumed for a camera-labelled person (ISO/TS 15066
+  // takes 1.6 m/s when nothing is known of the person's motion). 0: a track's own velocity
+  // is trusted; on the scenario suite 0.5 and 0.2 held the robot beside standing people
+  // until episodes timed out, at no gain in contacts (docs/results/safety_study/study.md).
+  double person_approach_speed = 0.0;
   double slack = 0.02;           // m a motion may come closer than standing still (corner sweep)
   double time_step = 0.05;       // s between predicted poses
   int speed_steps = 20;          // the command is scaled by k / speed_steps, k = speed_steps..0
