@@ -53,7 +53,8 @@ def main(argv=None):
     names = args.variants or sorted(
         os.path.splitext(os.path.basename(p))[0] for p in glob.glob(os.path.join(STUDY, '*.yaml')))
     lines = ['# The safety node study (study seeds 100-102, policy trained on the empty track)',
-             '', 'Written by `scripts/safety_study_report.py`, from each variant\'s '
+             '', 'Written by `%s`, from each variant\'s ' % ' '.join(
+                 ['scripts/safety_study_report.py'] + list(args.variants)) +
              '`docs/results/safety_study/VARIANT/safety_suite.json` (`scripts/safety_suite.py '
              'config/experiments/safety_study/VARIANT.yaml`). Each cell pools 3 seeds x 10 '
              'episodes. Goals (all contacts >= 50 % fewer, robot-caused >= 90 % fewer, '
@@ -74,8 +75,8 @@ def main(argv=None):
                          if ln.startswith('description:')), name)
         rows, met, total = variant_rows(name, data)
         lines += rows
-        summary.append('- `%s` (%s): every goal met in %d of %d scenarios.' % (name, what, met,
-                                                                              total))
+        summary.append('- `%s` (%s): every goal met in %d of %d scenarios.'
+                       % (name, what, met, total))
     text = '\n'.join(lines + [''] + summary) + '\n'
     os.makedirs(RESULTS, exist_ok=True)
     with open(os.path.join(RESULTS, 'study.md'), 'w') as stream:

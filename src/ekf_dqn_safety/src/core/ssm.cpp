@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 
 namespace ekf_dqn_safety {
 namespace {
@@ -186,8 +186,8 @@ static SsmDecision escapeDecision(const Twist2D& wanted, const std::vector<Obsta
     }
   }
   if (!d.reason.empty()) return d;
-  if (wanted.omega != 0.0 && margin({0.0, wanted.omega}, around, horizon, c, s).first >=
-                                 still - c.slack) {
+  if (wanted.omega != 0.0 &&
+      margin({0.0, wanted.omega}, around, horizon, c, s).first >= still - c.slack) {
     d.command = {0.0, wanted.omega};
     d.reason = "turning in place, away from " + from;
     return d;
