@@ -79,3 +79,21 @@ def test_factory_builds_the_configured_grid():
     agent = make_agent(config, FeatureExtractor.from_config(config), seed=1)
     assert agent.table.shape == (10, 8, 3, 3) and agent.alpha == 0.2
     assert agent.gamma == config['learning']['gamma']
+
+
+def test_the_grid_may_hold_dqn_features_in_physical_units():
+    config = resolve({'algorithm': 'qlearning',
+                      'features': {'target_one_hot': True, 'target_relative': True},
+                      'qlearning': {'state_features': ['target_bearing_sin', 'target_bearing_cos',
+                                                       'target_distance', 'target_1'],
+                                    'bins': [8, 8, 6, 2], 'low': [-1.0, -1.0, 0.0, 0.0],
+                                    'high': [1.0, 1.0, 9.0, 1.0]}})
+    features = FeatureExtractor.from_config(config)
+    assert not features.normalise  # metres, whatever the DQN features normalise
+    agent = make_agent(config, features, seed=1)
+    assert agent.table.shape == (8, 8, 6, 2, 3)
+    names = [features.names[i] for i in agent.discretiser.feature_indices]
+    assert names == ['target_bearing_sin', 'target_bearing_cos', 'target_distance', 'target_1']
+    # The paper's grid is untouched by the new switches (all off by default).
+    plain = resolve({'algorithm': 'qlearning'})
+    assert FeatureExtractor.from_config(plain).names == ('x', 'y', 'v', 'omega')

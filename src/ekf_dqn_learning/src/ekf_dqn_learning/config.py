@@ -20,7 +20,14 @@ LOSSES = ('mse', 'huber')
 UPDATE_SCHEDULES = ('per_step', 'per_episode')
 EPSILON_KINDS = ('exponential', 'linear')
 EPSILON_UNITS = ('episode', 'step')
+# What qlearning.state_features may pick: the measured state, and the DQN features that
+# features.heading, target_one_hot and target_relative switch on (target_0..target_N, N
+# the number of targets: one more than the targets, for "all reached").
 STATE_FEATURE_NAMES = ('x', 'y', 'v', 'omega')
+_OPTIONAL_STATE_FEATURES = {'sin_yaw': 'heading', 'cos_yaw': 'heading',
+                            'target_bearing_sin': 'target_relative',
+                            'target_bearing_cos': 'target_relative',
+                            'target_distance': 'target_relative'}
 
 DEFAULTS = {
     'algorithm': 'dqn',
@@ -295,7 +302,7 @@ def validate(config, source):
         # without a target network it silently degenerates to plain DQN.
         raise ConfigError(source, 'needs dqn.target_network: true', key='dqn.double_dqn')
     _validate_algorithm_source(config, source)
-    _validate_qlearning(config['qlearning'], source)
+    _validate_qlearning(config['qlearning'], config['features'], source)
 
 
 def _validate_replay(config, source):
@@ -325,16 +332,34 @@ def _validate_algorithm_source(config, source):
                           'ekf_dqn for EKF predictions' % algorithm, key='features.source')
 
 
-def _validate_qlearning(qcfg, source):
+def _state_feature_switch(name, fcfg):
+    """The features.* switch a Q-learning state feature needs ('' for the measured state);
+    None when there is no such feature."""
+    if name in STATE_FEATURE_NAMES:
+        return ''
+    if name in _OPTIONAL_STATE_FEATURES:
+        return _OPTIONAL_STATE_FEATURES[name]
+    one_hot = ['target_%d' % i for i in range(fcfg['num_targets'] + 1)]
+    return 'target_one_hot' if name in one_hot else None
+
+
+def _validate_qlearning(qcfg, fcfg, source):
     n = len(qcfg['state_features'])
     for key in ('bins', 'low', 'high'):
         if len(qcfg[key]) != n:
             raise ConfigError(source, 'needs one entry per qlearning.state_features (%d)' % n,
                               key='qlearning.' + key)
     for name in qcfg['state_features']:
-        if name not in STATE_FEATURE_NAMES:
-            raise ConfigError(source, 'unknown state feature %r (one of %s)'
-                              % (name, STATE_FEATURE_NAMES), key='qlearning.state_features')
+        switch = _state_feature_switch(name, fcfg)
+        if switch is None:
+            raise ConfigError(source, 'unknown state feature %r (one of %s, sin_yaw, cos_yaw, '
+                              'target_0..target_%d, target_bearing_sin, target_bearing_cos, '
+                              'target_distance)' % (name, STATE_FEATURE_NAMES,
+                                                    fcfg['num_targets']),
+                              key='qlearning.state_features')
+        if switch and not fcfg[switch]:
+            raise ConfigError(source, 'state feature %r needs features.%s: true'
+                              % (name, switch), key='qlearning.state_features')
     for i in range(n):
         if qcfg['bins'][i] < 1:
             raise ConfigError(source, 'bins must be >= 1', key='qlearning.bins')

@@ -61,8 +61,13 @@ class FeatureExtractor:
     def from_config(cls, config):
         fcfg = config['features']
         if config['algorithm'] == 'qlearning':
-            # The Q-table discretises the physical [x, y, v_L] with ranges in metres and m/s.
-            return cls(source=MEASURED, normalise=False)
+            # The Q-table's grid is in physical units (metres, m/s, rad/s), so the measured
+            # state is never normalised; it may add DQN's features (heading, next target,
+            # its bearing and distance) for qlearning.state_features to pick from.
+            return cls(source=MEASURED, normalise=False, heading=fcfg['heading'],
+                       target_one_hot=fcfg['target_one_hot'], num_targets=fcfg['num_targets'],
+                       target_relative=fcfg['target_relative'],
+                       target_centres=fcfg['target_centres'])
         return cls(source=fcfg['source'], prediction_horizon=fcfg['prediction_horizon'],
                    normalise=fcfg['normalise'], position_center=fcfg['position_center'],
                    position_scale=fcfg['position_scale'], speed_scale=fcfg['speed_scale'],
