@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <utility>
 
 namespace ekf_dqn_safety {
 namespace {
@@ -87,14 +86,13 @@ double required(const Obstacle& o, const SsmConfig& c) {
 }
 
 // The smallest margin, separation minus the distance required, over every obstacle and
-// instant of the window, and the obstacle that sets it.
-std::pair<double, int> margin(const Twist2D& cmd, const std::vector<Obstacle>& around,
-                              double horizon, const SsmConfig& c, std::vector<double>& s) {
-  std::pair<double, int> worst{std::numeric_limits<double>::infinity(), -1};
-  for (size_t i = 0; i < around.size(); ++i) {
-    separations(cmd, around[i], horizon, c, s);
-    const double m = *std::min_element(s.begin(), s.end()) - required(around[i], c);
-    if (m < worst.first) worst = {m, static_cast<int>(i)};
+// instant of the window.
+double margin(const Twist2D& cmd, const std::vector<Obstacle>& around, double horizon,
+              const SsmConfig& c, std::vector<double>& s) {
+  double worst = std::numeric_limits<double>::infinity();
+  for (const auto& o : around) {
+    separations(cmd, o, horizon, c, s);
+    worst = std::min(worst, *std::min_element(s.begin(), s.end()) - required(o, c));
   }
   return worst;
 }
@@ -157,7 +155,7 @@ static SsmDecision escapeDecision(const Twist2D& wanted, const std::vector<Obsta
   std::vector<double> s;
   if (c.back_away_speed > 0.0)
     horizon = std::max(horizon, c.reaction_time + c.back_away_speed / c.decel);
-  const double still = margin({}, around, horizon, c, s).first;
+  const double still = margin({}, around, horizon, c, s);
   SsmDecision d;
   d.scale = 0.0;
   d.limiting = around[static_cast<size_t>(limiting)].id;
@@ -167,7 +165,7 @@ static SsmDecision escapeDecision(const Twist2D& wanted, const std::vector<Obsta
     const double scale = static_cast<double>(k) / c.speed_steps;
     const Twist2D cmd{wanted.v * scale, wanted.omega * scale};
     if (cmd.v == 0.0) break;  // a turn in place, judged below
-    const double m = margin(cmd, around, horizon, c, s).first;
+    const double m = margin(cmd, around, horizon, c, s);
     if (m > best) {
       best = m;
       d.command = cmd;
@@ -177,7 +175,7 @@ static SsmDecision escapeDecision(const Twist2D& wanted, const std::vector<Obsta
   }
   if (c.back_away_speed > 0.0) {
     const Twist2D back{-c.back_away_speed, 0.0};
-    const double m = margin(back, around, horizon, c, s).first;
+    const double m = margin(back, around, horizon, c, s);
     if (m > best) {
       best = m;
       d.command = back;
@@ -187,7 +185,7 @@ static SsmDecision escapeDecision(const Twist2D& wanted, const std::vector<Obsta
   }
   if (!d.reason.empty()) return d;
   if (wanted.omega != 0.0 &&
-      margin({0.0, wanted.omega}, around, horizon, c, s).first >= still - c.slack) {
+      margin({0.0, wanted.omega}, around, horizon, c, s) >= still - c.slack) {
     d.command = {0.0, wanted.omega};
     d.reason = "turning in place, away from " + from;
     return d;
