@@ -24,11 +24,12 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
+from ekf_dqn_experiments.launch_outcome import explain_log  # noqa: E402
+from ekf_dqn_experiments.sweep import (DONE, TODO_EVALUATE, TODO_RESUME, Progress,  # noqa: E402
+                                       format_duration, job_todo, load_spec, read_json)
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402
-from ekf_dqn_learning.experiments import (DONE, TODO_EVALUATE, TODO_RESUME, Progress,  # noqa: E402
-                                          format_duration, job_todo, load_spec, read_json)
-from ekf_dqn_learning.launch_outcome import explain_log  # noqa: E402
 
 FIRST_PORT = 11411
 

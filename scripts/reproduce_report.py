@@ -17,13 +17,14 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
+from ekf_dqn_experiments.paper_figures import write_figures  # noqa: E402
+from ekf_dqn_experiments.paper_report import report_data, reproduce_markdown  # noqa: E402
+from ekf_dqn_experiments.run_results import finished_run_count  # noqa: E402
+from ekf_dqn_experiments.sweep import load_spec, read_json  # noqa: E402
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402
-from ekf_dqn_learning.experiments import load_spec, read_json  # noqa: E402
 from ekf_dqn_learning.metrics import json_safe  # noqa: E402
-from ekf_dqn_learning.paper_figures import write_figures  # noqa: E402
-from ekf_dqn_learning.paper_report import report_data, reproduce_markdown  # noqa: E402
-from ekf_dqn_learning.run_results import finished_run_count  # noqa: E402
 
 
 def write_text(path, text):

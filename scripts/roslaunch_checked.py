@@ -20,9 +20,9 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
-from ekf_dqn_learning.launch_outcome import LaunchWatcher  # noqa: E402
+from ekf_dqn_experiments.launch_outcome import LaunchWatcher  # noqa: E402
 
 
 def main(argv=None):

@@ -21,13 +21,14 @@ import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'scripts'))
 
 from experiments import claim_port  # noqa: E402
 from person_hits import breakdown, table  # noqa: E402
 
-from ekf_dqn_learning import safety_report  # noqa: E402
-from ekf_dqn_learning.launch_outcome import explain_log  # noqa: E402
+from ekf_dqn_experiments import safety_report  # noqa: E402
+from ekf_dqn_experiments.launch_outcome import explain_log  # noqa: E402
 
 WORLD = os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')
 # The policy's task (navigation.launch's default): its control tick dates the trajectories.

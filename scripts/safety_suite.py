@@ -27,13 +27,14 @@ import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'scripts'))
 
 from experiments import DONE, SweepTask, run_pool  # noqa: E402
 
-from ekf_dqn_learning import safety_suite as ss  # noqa: E402
+from ekf_dqn_experiments import safety_suite as ss  # noqa: E402
+from ekf_dqn_experiments.sweep import Group, Job, Spec, format_duration, read_json  # noqa: E402
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402
-from ekf_dqn_learning.experiments import Group, Job, Spec, format_duration, read_json  # noqa: E402
 from ekf_dqn_learning.metrics import json_safe  # noqa: E402
 
 DEFAULT_SUITE = os.path.join(ROOT, 'config', 'experiments', 'safety_suite.yaml')

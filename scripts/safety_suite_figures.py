@@ -16,8 +16,9 @@ import yaml  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
-from ekf_dqn_learning import safety_suite as ss  # noqa: E402
+from ekf_dqn_experiments import safety_suite as ss  # noqa: E402
 from ekf_dqn_learning.plots import draw_world  # noqa: E402
 
 TOPICS = ['mission/status', 'ground_truth/odom', 'ground_truth/people']  # as recorded

@@ -6,8 +6,9 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
-from ekf_dqn_learning import safety_suite as ss  # noqa: E402
+from ekf_dqn_experiments import safety_suite as ss  # noqa: E402
 
 ROWS = [('episodes', 'episodes', '%d'),
         ('contacts with people', 'person_contacts', '%d'),

@@ -14,11 +14,12 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
+from ekf_dqn_experiments.paper_report import study_markdown  # noqa: E402
+from ekf_dqn_experiments.run_results import finished_run_count  # noqa: E402
+from ekf_dqn_experiments.sweep import load_spec  # noqa: E402
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402
-from ekf_dqn_learning.experiments import load_spec  # noqa: E402
-from ekf_dqn_learning.paper_report import study_markdown  # noqa: E402
-from ekf_dqn_learning.run_results import finished_run_count  # noqa: E402
 
 
 def main(argv=None):

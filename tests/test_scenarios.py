@@ -12,8 +12,9 @@ import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
-from ekf_dqn_learning import safety_suite as ss  # noqa: E402
+from ekf_dqn_experiments import safety_suite as ss  # noqa: E402
 
 CHECK_WORLD = os.path.join(ROOT, 'catkin_ws', 'devel', 'lib', 'ekf_dqn_sim', 'check_world')
 SCENARIOS = sorted(f[:-5] for f in os.listdir(os.path.join(ROOT, 'config', 'scenarios'))

@@ -10,7 +10,7 @@ from ekf_dqn_learning.config import resolve
 SRC = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src')
 MODULES = ['actions', 'agents', 'bench', 'config', 'env', 'errors', 'features', 'geodesy',
            'metrics', 'observation', 'plots', 'policy', 'replay', 'reward', 'run_io',
-           'schedules', 'seeding', 'stats', 'tick_sync', 'trainer']
+           'schedules', 'seeding', 'tick_sync', 'trainer']
 
 
 def test_every_module_imports_without_rospy():

@@ -1,6 +1,6 @@
 import math
 
-from ekf_dqn_learning import safety_report
+from ekf_dqn_experiments import safety_report
 
 
 def rows(n, person=0, success=0, braked=0):

@@ -18,8 +18,9 @@ from typing import List, Optional
 import numpy as np
 import yaml
 
-from .config import read_yaml_mapping
-from .errors import ConfigError
+from ekf_dqn_learning.config import read_yaml_mapping
+from ekf_dqn_learning.errors import ConfigError
+
 from .safety_report import fisher_p, read_episodes
 
 SETTINGS = ('safety_off', 'safety_on')

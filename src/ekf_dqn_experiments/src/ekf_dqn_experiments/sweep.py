@@ -12,9 +12,9 @@ import os
 from dataclasses import dataclass, field
 from typing import List
 
-from .config import read_yaml_mapping
-from .errors import ConfigError
-from .run_io import read_json_file as read_json
+from ekf_dqn_learning.config import read_yaml_mapping
+from ekf_dqn_learning.errors import ConfigError
+from ekf_dqn_learning.run_io import read_json_file as read_json
 
 _GROUP_KEYS = {'name', 'label', 'algo', 'task', 'seeds', 'episodes', 'change', 'world'}
 _SPEC_KEYS = {'runs_root', 'results', 'eval_episodes', 'groups', 'description'}

@@ -3,7 +3,7 @@ import importlib.util
 import json
 import os
 
-from ekf_dqn_learning.launch_outcome import LaunchWatcher, explain_log
+from ekf_dqn_experiments.launch_outcome import LaunchWatcher, explain_log
 
 RED, RESET = '\x1b[31m', '\x1b[0m'
 RULE = '=' * 80
@@ -77,7 +77,7 @@ def test_a_start_failure_ends_with_the_one_real_error_and_normalised_paths():
     assert not any('/../' in line for line in shown)
     assert any('/repo/config/worlds/track.yaml' in line for line in shown)
     # Relative paths and URLs are left as they are.
-    from ekf_dqn_learning.launch_outcome import normalise_paths
+    from ekf_dqn_experiments.launch_outcome import normalise_paths
     assert normalise_paths('../a and http://h/../b and /x/./y/../z') == \
         '../a and http://h/../b and /x/z'
 

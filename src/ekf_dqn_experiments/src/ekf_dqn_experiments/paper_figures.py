@@ -11,7 +11,8 @@ import os
 
 import yaml
 
-from . import plots
+from ekf_dqn_learning import plots
+
 from .run_results import (MA20_THRESHOLD, TABLE2_GROUPS, float_or_nan, load_results,
                           read_csv_rows)
 

@@ -3,7 +3,7 @@ import os
 
 import pytest
 
-from ekf_dqn_learning import safety_suite as ss
+from ekf_dqn_experiments import safety_suite as ss
 from ekf_dqn_learning.errors import ConfigError
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))

@@ -5,9 +5,9 @@ import os
 
 import pytest
 
+from ekf_dqn_experiments.sweep import (DONE, TODO_EVALUATE, TODO_RESUME, TODO_TRAIN, Progress,
+                                       format_duration, job_todo, load_spec)
 from ekf_dqn_learning.errors import ConfigError
-from ekf_dqn_learning.experiments import (DONE, TODO_EVALUATE, TODO_RESUME, TODO_TRAIN,
-                                          Progress, format_duration, job_todo, load_spec)
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
 

@@ -1,5 +1,5 @@
 """Reads a sweep's run folders into per-run results for the reports and figures.
-A sweep (experiments.py) leaves one folder per (group, seed); this module turns each finished
+A sweep (sweep.py) leaves one folder per (group, seed); this module turns each finished
 one (summary.json status 'completed') into a RunResult (Table 2's training metrics, the first
 episode with MA20 >= MA20_THRESHOLD, the greedy evaluation), each other one into a MissingRun
 saying why it does not count, and collects them per spec group (GroupResults); it also names
@@ -15,8 +15,9 @@ from typing import List, Optional
 
 import numpy as np
 
-from .experiments import Group, read_json
-from .metrics import MOVING_AVERAGE_WINDOW, moving_average
+from ekf_dqn_learning.metrics import MOVING_AVERAGE_WINDOW, moving_average
+
+from .sweep import Group, read_json
 
 MA20_THRESHOLD = 7.0
 # The paper's three columns, then EKF-DQN(0) (not in the paper).
