@@ -19,7 +19,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
 from ekf_dqn_experiments import safety_suite as ss  # noqa: E402
-from ekf_dqn_learning.plots import draw_world  # noqa: E402
+from ekf_dqn_experiments.world_drawing import draw_world  # noqa: E402
 
 TOPICS = ['mission/status', 'ground_truth/odom', 'ground_truth/people']  # as recorded
 WINDOW_S = 8.0  # seconds of path before the contact (or the closest pass) that are drawn

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 import yaml
 
-from ekf_dqn_learning.plots import plot_seed_bands, plot_trajectory, seed_band
+from ekf_dqn_experiments.paper_plots import (plot_comparison, plot_seed_bands, plot_trajectory,
+                                             seed_band)
 from test_run_results import WORLD, make_sweep, reward_avg
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(
@@ -119,3 +120,11 @@ def test_seed_band_and_trajectory_plot(tmp_path):
                     str(trajectory))
     assert _is_png(str(bands)) and _is_png(str(trajectory))
     assert sorted(p.name for p in tmp_path.iterdir()) == ['bands.png', 'trajectory.png']
+
+
+def test_comparison_plot_writes_a_png(tmp_path):
+    returns = list(np.sin(np.arange(60) / 5.0) * 3 + np.arange(60) / 10.0)
+    comparison = tmp_path / 'comparison.png'
+    plot_comparison({'DQN': returns, 'EKF-DQN': [r + 1 for r in returns]}, str(comparison))
+    assert _is_png(str(comparison))
+    assert [p.name for p in tmp_path.iterdir()] == ['comparison.png']

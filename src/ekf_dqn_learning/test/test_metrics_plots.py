@@ -7,7 +7,7 @@ import pytest
 
 from ekf_dqn_learning.metrics import (EpisodeRecord, RunMetrics, WallTimeSplit, json_safe,
                                       moving_average)
-from ekf_dqn_learning.plots import plot_comparison, plot_scores
+from ekf_dqn_learning.plots import plot_scores
 
 
 def record(i, ret, success):
@@ -49,12 +49,9 @@ def test_wall_time_split_shares_and_per_step_costs():
     assert math.isnan(WallTimeSplit().summary()['share']['env'])
 
 
-def test_plots_write_pngs(tmp_path):
+def test_plot_scores_writes_a_png(tmp_path):
     returns = list(np.sin(np.arange(60) / 5.0) * 3 + np.arange(60) / 10.0)
     scores = tmp_path / 'scores.png'
     plot_scores(returns, str(scores), title='EKF-DQN')
-    comparison = tmp_path / 'comparison.png'
-    plot_comparison({'DQN': returns, 'EKF-DQN': [r + 1 for r in returns]}, str(comparison))
-    for path in (scores, comparison):
-        assert path.read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
-    assert sorted(p.name for p in tmp_path.iterdir()) == ['comparison.png', 'scores.png']
+    assert scores.read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
+    assert [p.name for p in tmp_path.iterdir()] == ['scores.png']

@@ -4,10 +4,9 @@ once a second, p-step predictions as arrows, safety interventions and contacts."
 import numpy as np
 from matplotlib.patches import Ellipse
 
-from ekf_dqn_learning.plots import draw_world
-
 from .estimation_error import ellipse
 from .figure_style import plt, save
+from .world_drawing import draw_world
 
 ELLIPSE_EVERY_NS = 1_000_000_000
 

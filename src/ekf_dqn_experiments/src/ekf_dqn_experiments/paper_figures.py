@@ -11,8 +11,9 @@ import os
 
 import yaml
 
-from ekf_dqn_learning import plots
+from ekf_dqn_learning.plots import plot_scores
 
+from .paper_plots import plot_mean_scores, plot_seed_bands, plot_trajectory
 from .run_results import (MA20_THRESHOLD, TABLE2_GROUPS, float_or_nan, load_results,
                           read_csv_rows)
 
@@ -69,9 +70,9 @@ def write_figures(spec, out_dir, worlds_dir, threshold=MA20_THRESHOLD):
     if run is None:
         figures[name] = {'missing': 'no finished ekf_dqn_p1 run'}
     else:
-        plots.plot_scores(run.returns, os.path.join(out_dir, name),
-                          title='%s, seed %d: score per episode'
-                          % (results['ekf_dqn_p1'].label, run.seed))
+        plot_scores(run.returns, os.path.join(out_dir, name),
+                    title='%s, seed %d: score per episode'
+                    % (results['ekf_dqn_p1'].label, run.seed))
         figures[name] = {'caption': 'Figure 9: score per episode and MA20 of %s seed %d (the '
                          'run with the median reward average, %.2f).'
                          % (results['ekf_dqn_p1'].label, run.seed, run.reward_average)}
@@ -82,8 +83,8 @@ def write_figures(spec, out_dir, worlds_dir, threshold=MA20_THRESHOLD):
     if not curves:
         figures[name] = {'missing': 'no finished DQN / EKF-DQN run'}
     else:
-        plots.plot_seed_bands(curves, os.path.join(out_dir, name),
-                              title='Moving average (MA20) of the score')
+        plot_seed_bands(curves, os.path.join(out_dir, name),
+                        title='Moving average (MA20) of the score')
         absent = [n for n in TABLE2_GROUPS if results[n] is None or not results[n].runs]
         figures[name] = {'caption': 'Figure 10: MA20 of the score, mean over seeds, band = '
                          'min-max over seeds (%s).' % ', '.join(
@@ -95,8 +96,8 @@ def write_figures(spec, out_dir, worlds_dir, threshold=MA20_THRESHOLD):
     if q is None or not q.runs:
         figures[name] = {'missing': 'no finished qlearning run'}
     else:
-        plots.plot_mean_scores([r.returns for r in q.runs], os.path.join(out_dir, name),
-                               title='%s: score per episode' % q.label)
+        plot_mean_scores([r.returns for r in q.runs], os.path.join(out_dir, name),
+                         title='%s: score per episode' % q.label)
         figures[name] = {'caption': 'Figure 11: %s score per episode, mean over %d seeds, '
                          'and its MA20.' % (q.label, len(q.runs))}
 
@@ -114,9 +115,8 @@ def write_figures(spec, out_dir, worlds_dir, threshold=MA20_THRESHOLD):
         episode, xy, gps = found
         world_name = res.group.world or DEFAULT_WORLD
         world = load_world(os.path.join(worlds_dir, world_name + '.yaml'))
-        plots.plot_trajectory(world or {}, xy, gps, os.path.join(out_dir, name),
-                              title='%s seed %d, greedy episode %d' % (res.label, run.seed,
-                                                                       episode + 1))
+        plot_trajectory(world or {}, xy, gps, os.path.join(out_dir, name),
+                        title='%s seed %d, greedy episode %d' % (res.label, run.seed, episode + 1))
         figures[name] = {'caption': 'Figure 12: greedy episode %d (successful) of %s seed %d '
                          'over the world %s: state-source path (line) and GPS fixes (dots).'
                          % (episode + 1, res.label, run.seed, world_name)
