@@ -20,7 +20,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
 from ekf_dqn_experiments.paper_figures import write_figures  # noqa: E402
-from ekf_dqn_experiments.paper_report import report_data, reproduce_markdown  # noqa: E402
+from ekf_dqn_experiments.reproduce_page import report_data, reproduce_markdown  # noqa: E402
 from ekf_dqn_experiments.run_results import finished_run_count  # noqa: E402
 from ekf_dqn_experiments.sweep import load_spec, read_json  # noqa: E402
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402

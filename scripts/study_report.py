@@ -16,8 +16,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
-from ekf_dqn_experiments.paper_report import study_markdown  # noqa: E402
 from ekf_dqn_experiments.run_results import finished_run_count  # noqa: E402
+from ekf_dqn_experiments.study_table import study_markdown  # noqa: E402
 from ekf_dqn_experiments.sweep import load_spec  # noqa: E402
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402
 

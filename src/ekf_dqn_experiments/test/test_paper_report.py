@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 from scipy import stats as scipy_stats
 
-from ekf_dqn_experiments.paper_report import (comparison_data, comparison_markdown,
-                                              qlearning_markdown, study_markdown, table2_data,
-                                              table2_markdown)
+from ekf_dqn_experiments.comparison import comparison_data, comparison_markdown
 from ekf_dqn_experiments.stats import (PAPER_P, PAPER_T, PAPER_TABLE2, bootstrap_ci,
                                        bootstrap_diff_ci, paper_t_test, paper_t_test_candidates)
+from ekf_dqn_experiments.study_table import study_markdown
+from ekf_dqn_experiments.table2 import qlearning_markdown, table2_data, table2_markdown
 from test_run_results import RETURNS, make_sweep, reward_avg, success_pct
 
 

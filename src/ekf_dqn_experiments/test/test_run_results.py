@@ -12,9 +12,10 @@ import numpy as np
 import pytest
 import yaml
 
-from ekf_dqn_experiments.paper_report import comparison_data, comparison_markdown, table2_markdown
+from ekf_dqn_experiments.comparison import comparison_data, comparison_markdown
 from ekf_dqn_experiments.run_results import first_episode_at_or_above, load_group_results
 from ekf_dqn_experiments.sweep import load_spec
+from ekf_dqn_experiments.table2 import table2_markdown
 
 COLUMNS = ('episode', 'steps', 'return', 'success', 'targets_reached', 'collision',
            'hit_person', 'timeout', 'epsilon', 'mean_loss', 'mean_q', 'sim_s', 'wall_s',

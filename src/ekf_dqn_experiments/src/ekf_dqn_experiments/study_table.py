@@ -1,0 +1,68 @@
+"""The learning study's table: one row per group of a sweep's spec with its change, config,
+seeds finished, training and greedy success, reward average, first episode with MA20 >= the
+threshold and mean wall time per run (study_data, study_markdown). ROS-free.
+"""
+
+import numpy as np
+
+from .report_format import DASH, fmt, markdown_table, missing_lines
+from .run_results import MA20_THRESHOLD, load_group_results
+
+
+def study_data(spec, threshold=MA20_THRESHOLD):
+    rows = []
+    for group in spec.groups:
+        res = load_group_results(spec, group, threshold)
+        walls = res.values('wall_s')
+        rows.append({
+            'name': group.name, 'label': group.label, 'change': group.change,
+            'config': config_text(group), 'seeds': list(group.seeds), 'finished': len(res.runs),
+            'success_rate': {str(r.seed): r.success_rate for r in res.runs},
+            'greedy_success_rate': {str(r.seed): r.greedy_success_rate for r in res.runs},
+            'reward_average': {str(r.seed): r.reward_average for r in res.runs},
+            'first_ma20_episode': {str(r.seed): r.first_ma20_episode for r in res.runs},
+            'mean_wall_s': float(np.mean(walls)) if walls else None,
+            'missing': [m.to_dict() for m in res.missing]})
+    return rows
+
+
+def config_text(group):
+    text = 'config/learner/%s.yaml + task %s' % (group.algo, group.task)
+    return text + (' + world %s' % group.world if group.world else '')
+
+
+def _mean_and_seeds(per_seed, digits=1, suffix=''):
+    values = [v for v in per_seed.values() if v is not None]
+    if not per_seed:
+        return 'missing'
+    mean = fmt(float(np.mean(values)), digits, suffix) if values else DASH
+    return '%s (%s)' % (mean, ', '.join(fmt(v, digits) if v is not None else DASH
+                                        for v in per_seed.values()))
+
+
+def study_markdown(spec, threshold=MA20_THRESHOLD):
+    """One row per group of the spec: change, config, seeds, training and greedy success,
+    reward average, first episode with MA20 >= threshold per seed, mean wall time per run."""
+    rows = []
+    missing = []
+    for g in study_data(spec, threshold):
+        rows.append([g['label'], g['change'] or DASH, g['config'],
+                     '%d of %d' % (g['finished'], len(g['seeds'])),
+                     _mean_and_seeds(g['success_rate'], 1, ' %'),
+                     _mean_and_seeds(g['greedy_success_rate'], 1, ' %'),
+                     _mean_and_seeds(g['reward_average'], 2),
+                     ', '.join(DASH if e is None else str(e)
+                               for e in g['first_ma20_episode'].values()) or 'missing',
+                     fmt(g['mean_wall_s'], 0)])
+        missing += missing_lines(g['name'], g['missing'])
+    lines = [markdown_table(['Group', 'Change', 'Config', 'Seeds finished',
+                             'Training success % (mean; per seed)',
+                             'Greedy success % (mean; per seed)',
+                             'Reward average (mean; per seed)',
+                             'Episode MA20 first >= %g (per seed)' % threshold,
+                             'Wall time per run (mean s)'], rows), '',
+             'Per-seed values are in the spec\'s seed order, finished runs only; %s: the '
+             'moving average never reached %g, or no greedy evaluation.' % (DASH, threshold)]
+    if missing:
+        lines += ['', 'Missing runs:'] + missing
+    return '\n'.join(lines) + '\n'
