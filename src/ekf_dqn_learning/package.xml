@@ -2,7 +2,7 @@
 <package format="2">
   <name>ekf_dqn_learning</name>
   <version>0.1.0</version>
-  <description>Learner of the EKF-DQN stack: DQN, EKF-DQN(p) and tabular Q-learning agents, replay memory, state features, the paper's reward, training loop, run folders, metrics, statistics and plots. The ekf_dqn_learning Python module is ROS-free; the ROS node wraps it.</description>
+  <description>Learner of the EKF-DQN stack: DQN, EKF-DQN(p) and tabular Q-learning agents, replay memory, state features, the paper's reward, training loop, run folders, metrics and the score plot. The ekf_dqn_learning Python module is ROS-free; the ROS node wraps it. Sweeps and reports over finished runs are ekf_dqn_experiments.</description>
   <maintainer email="team@ekf-dqn.invalid">EKF-DQN team</maintainer>
   <license>BSD</license>
 
@@ -16,7 +16,6 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>python3-torch</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-pyproj</exec_depend>
