@@ -74,8 +74,8 @@ def main(argv=None):
                          if ln.startswith('description:')), name)
         rows, met, total = variant_rows(name, data)
         lines += rows
-        summary.append('- `%s` (%s): every goal met in %d of %d scenarios.' % (name, what, met,
-                                                                              total))
+        summary.append('- `%s` (%s): every goal met in %d of %d scenarios.'
+                       % (name, what, met, total))
     text = '\n'.join(lines + [''] + summary) + '\n'
     os.makedirs(RESULTS, exist_ok=True)
     with open(os.path.join(RESULTS, 'study.md'), 'w') as stream:
