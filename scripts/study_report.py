@@ -28,6 +28,8 @@ def main(argv=None):
     parser.add_argument('--out', default='',
                         help='output file (default: <results>/learning_study_table.md)')
     parser.add_argument('--root', default=ROOT, help='repository root the spec is relative to')
+    parser.add_argument('--last', type=int, default=0,
+                        help='also the mean return of the last N training episodes per run')
     parser.add_argument('--groups', default='',
                         help='comma-separated groups of the spec (default: all)')
     args = parser.parse_args(argv)
@@ -54,7 +56,7 @@ def main(argv=None):
         title += spec.description + '\n\n'
     tmp = out + '.tmp'
     with open(tmp, 'w') as stream:
-        stream.write(title + study_markdown(spec))
+        stream.write(title + study_markdown(spec, last=args.last))
     os.replace(tmp, out)
     print('wrote %s' % out)
     return 0

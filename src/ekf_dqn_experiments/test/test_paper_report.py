@@ -12,6 +12,7 @@ from scipy import stats as scipy_stats
 from ekf_dqn_experiments.comparison import comparison_data, comparison_markdown
 from ekf_dqn_experiments.stats import (PAPER_P, PAPER_T, PAPER_TABLE2, bootstrap_ci,
                                        bootstrap_diff_ci, paper_t_test, paper_t_test_candidates)
+from ekf_dqn_experiments.run_results import load_group_results
 from ekf_dqn_experiments.study_table import study_markdown
 from ekf_dqn_experiments.table2 import qlearning_markdown, table2_data, table2_markdown
 from test_run_results import RETURNS, make_sweep, reward_avg, success_pct
@@ -238,6 +239,18 @@ def test_study_markdown(sweep):
     assert rows['EKF-DQN s_{k+2}'][3] == '2 of 3'
     assert rows['Q-learning'][5] == '— (—, —)'
     assert 'ekf_dqn_p2: seed 2 missing (not finished (status running))' in text
+
+
+def test_study_markdown_can_add_the_return_of_the_last_episodes(sweep):
+    plain = study_markdown(sweep)
+    text = study_markdown(sweep, last=5)
+    header = [line for line in text.splitlines() if line.startswith('| Group')][0]
+    assert 'Return, last 5 episodes' in header and 'Return, last' not in plain
+    p1 = [line for line in text.splitlines() if line.startswith('| EKF-DQN s_{k+1}')][0]
+    cells = [c.strip() for c in p1.strip('|').split('|')]
+    results = load_group_results(sweep, 'ekf_dqn_p1')
+    per_seed = [np.mean(r.returns[-5:]) for r in results.runs]
+    assert cells[7] == '%.2f (%s)' % (np.mean(per_seed), ', '.join('%.2f' % v for v in per_seed))
 
 
 def test_qlearning_summary_per_seed_and_mean(sweep):

@@ -9,7 +9,9 @@ from .report_format import DASH, fmt, markdown_table, missing_lines
 from .run_results import MA20_THRESHOLD, load_group_results
 
 
-def study_data(spec, threshold=MA20_THRESHOLD):
+def study_data(spec, threshold=MA20_THRESHOLD, last=0):
+    """Per group; with `last` > 0 also the mean return of each run's last `last` training
+    episodes (where a long run has plateaued: the Q-learning study's measure)."""
     rows = []
     for group in spec.groups:
         res = load_group_results(spec, group, threshold)
@@ -21,6 +23,8 @@ def study_data(spec, threshold=MA20_THRESHOLD):
             'greedy_success_rate': {str(r.seed): r.greedy_success_rate for r in res.runs},
             'reward_average': {str(r.seed): r.reward_average for r in res.runs},
             'first_ma20_episode': {str(r.seed): r.first_ma20_episode for r in res.runs},
+            'last_return': {str(r.seed): float(np.mean(r.returns[-last:])) for r in res.runs}
+            if last > 0 else {},
             'mean_wall_s': float(np.mean(walls)) if walls else None,
             'missing': [m.to_dict() for m in res.missing]})
     return rows
@@ -40,27 +44,28 @@ def _mean_and_seeds(per_seed, digits=1, suffix=''):
                                         for v in per_seed.values()))
 
 
-def study_markdown(spec, threshold=MA20_THRESHOLD):
+def study_markdown(spec, threshold=MA20_THRESHOLD, last=0):
     """One row per group of the spec: change, config, seeds, training and greedy success,
-    reward average, first episode with MA20 >= threshold per seed, mean wall time per run."""
+    reward average (and, with `last`, the mean return of the last `last` episodes), first
+    episode with MA20 >= threshold per seed, mean wall time per run."""
     rows = []
     missing = []
-    for g in study_data(spec, threshold):
+    for g in study_data(spec, threshold, last):
+        plateau = [_mean_and_seeds(g['last_return'], 2)] if last > 0 else []
+        first = ', '.join(DASH if e is None else str(e)
+                          for e in g['first_ma20_episode'].values()) or 'missing'
         rows.append([g['label'], g['change'] or DASH, g['config'],
                      '%d of %d' % (g['finished'], len(g['seeds'])),
                      _mean_and_seeds(g['success_rate'], 1, ' %'),
                      _mean_and_seeds(g['greedy_success_rate'], 1, ' %'),
-                     _mean_and_seeds(g['reward_average'], 2),
-                     ', '.join(DASH if e is None else str(e)
-                               for e in g['first_ma20_episode'].values()) or 'missing',
-                     fmt(g['mean_wall_s'], 0)])
+                     _mean_and_seeds(g['reward_average'], 2)] + plateau
+                    + [first, fmt(g['mean_wall_s'], 0)])
         missing += missing_lines(g['name'], g['missing'])
-    lines = [markdown_table(['Group', 'Change', 'Config', 'Seeds finished',
-                             'Training success % (mean; per seed)',
-                             'Greedy success % (mean; per seed)',
-                             'Reward average (mean; per seed)',
-                             'Episode MA20 first >= %g (per seed)' % threshold,
-                             'Wall time per run (mean s)'], rows), '',
+    plateau = ['Return, last %d episodes (mean; per seed)' % last] if last > 0 else []
+    header = ['Group', 'Change', 'Config', 'Seeds finished', 'Training success % (mean; per seed)',
+              'Greedy success % (mean; per seed)', 'Reward average (mean; per seed)'] + plateau \
+        + ['Episode MA20 first >= %g (per seed)' % threshold, 'Wall time per run (mean s)']
+    lines = [markdown_table(header, rows), '',
              'Per-seed values are in the spec\'s seed order, finished runs only; %s: the '
              'moving average never reached %g, or no greedy evaluation.' % (DASH, threshold)]
     if missing:
