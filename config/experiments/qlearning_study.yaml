@@ -12,8 +12,8 @@ runs_root: runs/qlearning_study
 results: docs/results/qlearning_study
 eval_episodes: 20
 groups:
-  - {name: qlearning, algo: qlearning, task: default, seeds: [100, 101, 102],
-     change: "the default: the paper's grid over x, y, v_L"}
+  - {name: qlearning, algo: study/q_xy, task: default, seeds: [100, 101, 102],
+     change: "the default before this study: the paper's grid over x, y, v_L"}
   - {name: q_target, algo: study/q_target, task: default, seeds: [100, 101, 102],
      change: "qlearning plus which target is next"}
   - {name: q_relative, algo: study/q_relative, task: default, seeds: [100, 101, 102],

@@ -1,7 +1,7 @@
-# Q-learning on the egocentric state DQN steers by: the next target's bearing (sin, cos)
-# and distance from the robot, v_L and which target is next, instead of the map position.
-extends: ../qlearning.yaml
-features: {target_one_hot: true, target_relative: true}
+# q_target on the egocentric state DQN steers by: the next target's bearing (sin, cos) and
+# distance from the robot, v_L and which target is next, instead of the map position.
+extends: q_target.yaml
+features: {target_relative: true}
 qlearning:
   state_features: [target_bearing_sin, target_bearing_cos, target_distance, v, target_0,
                    target_1, target_2]

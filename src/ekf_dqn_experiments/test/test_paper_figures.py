@@ -54,6 +54,7 @@ def test_reproduce_report_writes_everything(sweep, capsys):
     assert '`scripts/experiments.py spec.yaml`' in text and '7200 s' in text
     assert '| Cores | 8 |' in text
     assert '![fig10_ma20.png](fig10_ma20.png)' in text
+    assert "dashed: the level the paper's Figure 11 levels off at (about 4.5" in text
     assert 'seed 0 (the run with the median reward average, 5.00)' in text
     assert 'greedy episode 1 (successful) of EKF-DQN s_{k+1} seed 0' in text
     assert 'missing' in text   # ekf_dqn_p2 seed 2

@@ -16,6 +16,7 @@ from ekf_dqn_learning.plots import plot_scores
 from .paper_plots import plot_mean_scores, plot_seed_bands, plot_trajectory
 from .run_results import (MA20_THRESHOLD, TABLE2_GROUPS, float_or_nan, load_results,
                           read_csv_rows)
+from .stats import PAPER_QLEARNING_PLATEAU
 
 DEFAULT_WORLD = 'track'   # launch/navigation.launch's default world
 
@@ -97,9 +98,14 @@ def write_figures(spec, out_dir, worlds_dir, threshold=MA20_THRESHOLD):
         figures[name] = {'missing': 'no finished qlearning run'}
     else:
         plot_mean_scores([r.returns for r in q.runs], os.path.join(out_dir, name),
-                         title='%s: score per episode' % q.label)
+                         title='%s: score per episode' % q.label,
+                         reference=(PAPER_QLEARNING_PLATEAU,
+                                    "the paper's Figure 11 plateau (about %g)"
+                                    % PAPER_QLEARNING_PLATEAU))
         figures[name] = {'caption': 'Figure 11: %s score per episode, mean over %d seeds, '
-                         'and its MA20.' % (q.label, len(q.runs))}
+                         'and its MA20; dashed: the level the paper\'s Figure 11 levels off '
+                         'at (about %g, read off the figure).'
+                         % (q.label, len(q.runs), PAPER_QLEARNING_PLATEAU)}
 
     name = FIGURES[3]
     figures[name] = {'missing': 'no successful greedy episode in any finished run'}

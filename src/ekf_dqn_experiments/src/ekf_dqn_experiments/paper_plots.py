@@ -76,8 +76,9 @@ def plot_seed_bands(groups, path, title='Moving average of the score',
 
 
 def plot_mean_scores(returns_per_seed, path, title='Score per episode',
-                     window=MOVING_AVERAGE_WINDOW):
-    """Figure 11: score per episode averaged over seeds (light) and its moving average."""
+                     window=MOVING_AVERAGE_WINDOW, reference=None):
+    """Figure 11: score per episode averaged over seeds (light) and its moving average;
+    `reference` (value, label): a dashed level to compare with (the paper's plateau)."""
     runs = [r for r in returns_per_seed if len(r)]
     if not runs:
         raise ValueError('no runs')
@@ -88,6 +89,9 @@ def plot_mean_scores(returns_per_seed, path, title='Score per episode',
               label='score (mean of %d seeds)' % len(runs))
     axes.plot(episodes, moving_average(mean, window), color='#08519c', linewidth=2.0,
               label='moving average (N=%d)' % window)
+    if reference is not None:
+        axes.axhline(reference[0], color='#d95f0e', linestyle='--', linewidth=1.5,
+                     label=reference[1])
     finish_score_plot(figure, axes, title, path)
 
 

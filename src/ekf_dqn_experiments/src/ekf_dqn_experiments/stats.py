@@ -144,6 +144,10 @@ PAPER_TABLE2 = {
     },
 }
 
+# The paper's Figure 11: its Q-learning's moving average of the score levels off at about
+# 4.5 (read off the figure; the paper prints no number).
+PAPER_QLEARNING_PLATEAU = 4.5
+
 # What the paper reports ("a t-Student test on the success rates").
 PAPER_T = -3.345
 PAPER_P = 0.0102
