@@ -4,8 +4,10 @@
 Plays the learner: for every tick k it waits for mission/status (the manifest) and sends
 nav/cmd_vel stamped t_k, driving forward; the safety node answers on cmd_vel with the same
 stamp. ~expect says what the world holds:
-  brake        a person 0.8 m ahead: stopped within one tick (a person that near may step
-               into the robot's path faster than it can brake), never touching them;
+  brake        a person 0.8 m ahead, with person_approach_speed 0.5 (any person may step
+               toward the robot): stopped within one tick, never touching them;
+  approach     the same person with the default (each track's own velocity): the robot
+               slows, then stops short of them, never touching them;
   pass         a person 4 m ahead walking away: every command goes through unchanged, every
                frame through the backend ~locator names (a prefix of safety/status's);
   camera_stop  a person 4 m ahead, but the frames reach the safety node through this client,
@@ -131,6 +133,14 @@ class SafetyGate(unittest.TestCase):
             self.assertIn('person', reasons[1])
             self.assertGreater(self.safety.by_stamp[self.stamps[0]].p_person_near, 0.5)
             self.assertFalse(any(self.status.by_stamp[s].hit_person for s in self.stamps))
+        elif self.expect == 'approach':
+            self.assertTrue(any(0.0 < v < SPEED for v in speeds), (speeds, reasons))
+            self.assertEqual(speeds[-3:], [0.0] * 3, reasons)
+            last = self.status.by_stamp[self.stamps[-1]]
+            self.assertFalse(any(self.status.by_stamp[s].hit_person for s in self.stamps))
+            # Ground truth (metrics only): it stopped short of them, by about the distance
+            # it keeps (0.25 m less the locator's error).
+            self.assertGreater(last.min_person_separation, 0.1, (speeds, reasons))
         elif self.expect == 'side':
             slowed = [i for i, v in enumerate(speeds) if v < SPEED]
             self.assertTrue(slowed, reasons)
