@@ -19,6 +19,11 @@ import math
 import os
 import sys
 
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
+
+from ekf_dqn_experiments.records import yaw_of  # noqa: E402
+
 OUTCOMES = {1: 'success', 2: 'wall collision', 3: 'person contact', 4: 'timeout'}
 HALF_FOV_DEG = 28.5  # config/sensors.yaml's camera, 57 degrees
 
@@ -31,8 +36,7 @@ def sector(bearing_deg):
 
 def nearest_bearing(odom, people):
     """Bearing in degrees, from the robot's heading, of the person nearest the robot."""
-    p, q = odom.pose.pose.position, odom.pose.pose.orientation
-    yaw = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+    p, yaw = odom.pose.pose.position, yaw_of(odom.pose.pose.orientation)
     best = min(people.people, key=lambda h: math.hypot(h.position.x - p.x, h.position.y - p.y))
     bearing = math.atan2(best.position.y - p.y, best.position.x - p.x) - yaw
     return math.degrees(math.atan2(math.sin(bearing), math.cos(bearing)))

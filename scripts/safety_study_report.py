@@ -16,27 +16,29 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 STUDY = os.path.join(ROOT, 'config', 'experiments', 'safety_study')
 RESULTS = os.path.join(ROOT, 'docs', 'results', 'safety_study')
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
+
+from ekf_dqn_experiments.safety_suite import load_suite  # noqa: E402
 
 
-def reduction(off, on):
-    """Per cent fewer with the node; None when there was nothing to reduce."""
-    return None if off == 0 else 100.0 * (off - on) / off
+def goal_met(cell):
+    """(all contacts, robot-caused, success) goals met for one scenario, from the suite's own
+    comparison (a reduction is None where there was nothing to reduce: met if none is left)."""
+    c, on = cell['comparison'], cell['safety_on']
 
-
-def goal_met(off, on):
-    """(all contacts, robot-caused, success) goals met for one scenario's two cells."""
-    contacts = reduction(off['person_contacts'], on['person_contacts'])
-    caused = reduction(off['robot_caused_contacts'], on['robot_caused_contacts'])
-    return ((contacts is None and on['person_contacts'] == 0) or (contacts or 0) >= 50.0,
-            (caused is None and on['robot_caused_contacts'] == 0) or (caused or 0) >= 90.0,
-            on['success_rate'] - off['success_rate'] >= -10.0)
+    def fewer(key, count, pct):
+        return on[count] == 0 if c[key] is None else c[key] >= pct
+    return (fewer('person_contact_reduction_pct', 'person_contacts', 50.0),
+            fewer('robot_caused_reduction_pct', 'robot_caused_contacts', 90.0),
+            c['success_change_points'] >= -10.0)
 
 
 def variant_rows(name, data):
     rows, met = [], 0
     for scenario, cell in data['scenarios'].items():
         off, on = cell['safety_off'], cell['safety_on']
-        goals = goal_met(off, on)
+        goals = goal_met(cell)
         met += all(goals)
         mark = ''.join('y' if g else 'n' for g in goals)
         rows.append('| %s | %s | %d → %d | %d → %d | %.0f → %.0f %% | %d | %.1f | %s |' % (
@@ -70,9 +72,7 @@ def main(argv=None):
             continue
         with open(path) as stream:
             data = json.load(stream)
-        with open(os.path.join(STUDY, name + '.yaml')) as stream:
-            what = next((ln.split(':', 1)[1].strip() for ln in stream
-                         if ln.startswith('description:')), name)
+        what = load_suite(os.path.join(STUDY, name + '.yaml'), ROOT).description or name
         rows, met, total = variant_rows(name, data)
         lines += rows
         summary.append('- `%s` (%s): every goal met in %d of %d scenarios.'
