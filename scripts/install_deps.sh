@@ -23,7 +23,7 @@ runtime=(
   python3-diagnostic-msgs
   # learning and reports
   python3-torch python3-numpy python3-scipy python3-matplotlib python3-yaml
-  libopenblas0-pthread
+  libopenblas0-pthread python3-threadpoolctl
   # WGS84 <-> map ENU on the Python side (PROJ), the library the C++ nodes are checked against
   python3-pyproj
   # the demo's rviz markers (viz_node; rviz itself is optional and never installed here)

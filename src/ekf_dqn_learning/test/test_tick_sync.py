@@ -122,3 +122,13 @@ def test_the_shared_arrival_table():
                 released.append(tick.stamp_ns)
                 tick = asm.take()
             assert released == event.get('expect', []), (case['name'], i)
+
+
+def test_wait_take_wakes_when_the_status_completes_the_tick():
+    asm = SharedTickAssembler(MANIFEST)
+    feed(asm, 10, MANIFEST)  # every sensor first, the manifest last
+    late = threading.Timer(0.05, feed, (asm, 10, [STATUS_TOPIC]))
+    late.start()
+    tick = asm.wait_take(None, timeout=10.0)
+    late.join()
+    assert tick is not None and tick.stamp_ns == 10

@@ -75,8 +75,9 @@ def pythonpath(root):
 
 
 # BLAS threads change the order of the network's sums, so a run's losses (and, in time, its
-# actions) depend on them: OpenBLAS takes OPENBLAS_NUM_THREADS, else OMP_NUM_THREADS (which
-# Ray sets to 1 in its workers), else the core count. A graph gets the driver's values.
+# actions) depend on them. The learner runs one unless OPENBLAS_NUM_THREADS says otherwise
+# (ekf_dqn_learning.blas_threads); a graph gets the driver's values, so that a driver that
+# sets it sets it for every run, and OMP_NUM_THREADS, which Ray sets to 1 in its workers.
 THREAD_VARIABLES = ('OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS')
 
 

@@ -22,6 +22,15 @@ class Env(abc.ABC):
     def step(self, action):
         """Apply action index `action` for one control tick; returns (obs, reward, done, info)."""
 
+    def start_step(self, action):
+        """step() in two halves: this one sends `action`, finish_step() returns what step()
+        returns. In between the caller may compute what does not depend on the outcome
+        while the environment steps (an environment over ROS steps in other processes)."""
+        self._started_action = action
+
+    def finish_step(self):
+        return self.step(self._started_action)
+
 
 class MissionEnv(Env):
     """Env whose reward and `done` are derived from Observation.mission (MissionStatus)."""
@@ -43,8 +52,23 @@ class MissionEnv(Env):
             return self.reset_mission(seed)
         return self.reset_mission(seed, world_file=world_file)
 
+    def start_advance(self, action):
+        """advance() in two halves (see Env.start_step): by default all of it happens in
+        finish_advance()."""
+        self._started_action = action
+
+    def finish_advance(self):
+        return self.advance(self._started_action)
+
     def step(self, action):
-        obs = self.advance(action)
+        self.start_step(action)
+        return self.finish_step()
+
+    def start_step(self, action):
+        self.start_advance(action)
+
+    def finish_step(self):
+        obs = self.finish_advance()
         mission = obs.mission
         info = {
             'termination': mission.termination,

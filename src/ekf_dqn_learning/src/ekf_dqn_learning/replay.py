@@ -37,13 +37,20 @@ class ReplayBuffer:
         self._next = (i + 1) % self.capacity
         self._size = min(self._size + 1, self.capacity)
 
-    def sample_indices(self, batch_size, rng, replace=False):
-        """Uniform indices of stored transitions drawn with the caller's numpy Generator."""
-        if self._size == 0:
+    @property
+    def next_slot(self):
+        """The slot add() writes next (the oldest transition's once the buffer is full)."""
+        return self._next
+
+    def sample_indices(self, batch_size, rng, replace=False, size=None):
+        """Uniform indices of stored transitions drawn with the caller's numpy Generator;
+        `size` (default: the current size) draws for the buffer as it will be after adds."""
+        size = self._size if size is None else int(size)
+        if size == 0:
             raise ValueError('cannot sample from an empty replay buffer')
-        if replace or batch_size > self._size:
-            return rng.integers(0, self._size, size=batch_size)
-        return rng.choice(self._size, size=batch_size, replace=False)
+        if replace or batch_size > size:
+            return rng.integers(0, size, size=batch_size)
+        return rng.choice(size, size=batch_size, replace=False)
 
     def gather(self, indices, out_states, out_actions, out_rewards, out_next, out_dones):
         """Copy the transitions at `indices` into caller-owned arrays (no allocation)."""

@@ -49,6 +49,9 @@ class TickAssembler:
 
     def add(self, topic: str, stamp_ns: int, msg: Any) -> None:
         """Stores one message; `topic` is the relative name as the manifest spells it."""
+        self._store(topic, stamp_ns, msg)
+
+    def _store(self, topic: str, stamp_ns: int, msg: Any) -> None:
         if self._last_taken_ns is not None and stamp_ns <= self._last_taken_ns:
             self.dropped_stale += 1
             return
@@ -57,7 +60,7 @@ class TickAssembler:
     def add_status(self, stamp_ns: int, status: Any, manifest: Iterable[str],
                    tick: int) -> None:
         """The tick manifest; `tick` is MissionStatus.tick (0: an episode starts)."""
-        self.add(STATUS_TOPIC, stamp_ns, status)
+        self._store(STATUS_TOPIC, stamp_ns, status)
         if STATUS_TOPIC in self._pending.get(stamp_ns, {}):
             self._manifests[stamp_ns] = tuple(manifest)
             self._episode_ticks[stamp_ns] = tick
@@ -130,18 +133,25 @@ class SharedTickAssembler(TickAssembler):
 
     def __init__(self, used_topics: Iterable[str], required_topics: Iterable[str] = ()):
         super().__init__(used_topics, required_topics)
-        # Re-entrant: add_status() calls add().
-        self._cond = threading.Condition(threading.RLock())
+        self._cond = threading.Condition(threading.Lock())
 
     def add(self, topic: str, stamp_ns: int, msg: Any) -> None:
         with self._cond:
             super().add(topic, stamp_ns, msg)
-            self._cond.notify_all()
+            self._wake_if_complete(stamp_ns)
 
     def add_status(self, stamp_ns: int, status: Any, manifest: Iterable[str],
                    tick: int) -> None:
         with self._cond:
             super().add_status(stamp_ns, status, manifest, tick)
+            self._wake_if_complete(stamp_ns)
+
+    def _wake_if_complete(self, stamp_ns: int) -> None:
+        # take() returns a tick only once one is complete, and only a message can complete
+        # one: waking the consumer for every other message (several a tick) would only
+        # make it fight the callback threads for the GIL.
+        if not self.missing(stamp_ns):
+            self._cond.notify_all()
 
     def wait_take(self, after_ns: Optional[int], timeout: float,
                   give_up: Callable[[], bool] = lambda: False) -> Optional[Tick]:

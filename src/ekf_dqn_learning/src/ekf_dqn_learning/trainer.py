@@ -314,8 +314,13 @@ class Trainer:
                 x, y, yaw = self.features.base_state(obs)[:3]
                 trajectory.append((episode, steps, x, y, yaw, obs.gps_x, obs.gps_y,
                                    obs.mission.next_target, action))
+            t_send = time.perf_counter()
+            self.env.start_step(action)
+            t_ahead = time.perf_counter()
+            if learn:
+                self.agent.learn_ahead()
             t_env = time.perf_counter()
-            obs, reward, done, info = self.env.step(action)
+            obs, reward, done, info = self.env.finish_step()
             t_features = time.perf_counter()
             next_state = self.features.extract(obs)
             steps += 1
@@ -326,9 +331,11 @@ class Trainer:
                 # A timeout is not a property of the state, so it may bootstrap instead.
                 terminal = done and (terminal_on_timeout or not info.get('timeout', False))
                 self.agent.observe(Transition(state, action, reward, next_state, terminal))
-            self.wall_split.add(act=t_env - t_act, env=t_features - t_env,
+            # Sending is counted as waiting for the environment, learn_ahead() as learning
+            # (the environment steps meanwhile, so that wait is what is left of it).
+            self.wall_split.add(act=t_send - t_act, env=t_features - t_env + t_ahead - t_send,
                                 features=t_learn - t_features,
-                                learn=time.perf_counter() - t_learn)
+                                learn=time.perf_counter() - t_learn + t_env - t_ahead)
             state = next_state
         if trajectory is not None:
             # Where the last action left the robot (no action follows: -1).

@@ -13,6 +13,7 @@ the command it sent, to record whether the command was replaced by a zero comman
 
 import threading
 import time
+import warnings
 import xmlrpc.client
 
 import rosgraph
@@ -115,8 +116,14 @@ class LockstepEnv(MissionEnv):
         if safety:
             self._subs.append(rospy.Subscriber(SAFETY_STATUS, SafetyStatus, self._on_safety,
                                                queue_size=100, tcp_nodelay=True))
-        self._cmd = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10,
-                                    tcp_nodelay=True)
+        # Synchronous (queue_size None): the command goes out on this thread, with no hand-off
+        # to a sender thread per subscriber, a GIL switch each. In lockstep one command is in
+        # flight at a time, so there is nothing to queue; rospy warns about None as it would
+        # about a forgotten queue_size.
+        with warnings.catch_warnings():
+            warnings.simplefilter('ignore', SyntaxWarning)
+            self._cmd = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=None,
+                                        tcp_nodelay=True)
         self._reset = None
 
     # ------------------------------------------------------------------ callbacks
@@ -241,6 +248,11 @@ class LockstepEnv(MissionEnv):
         raise AssertionError('unreachable')
 
     def advance(self, action):
+        self.start_advance(action)
+        return self.finish_advance()
+
+    def start_advance(self, action):
+        """Publishes the command for the current tick; finish_advance() waits for the next."""
         v, omega = self.actions.twist(action)
         cmd = TwistStamped()
         cmd.header.stamp = rospy.Time(self._stamp_ns // 10**9, self._stamp_ns % 10**9)
@@ -248,11 +260,13 @@ class LockstepEnv(MissionEnv):
         cmd.twist.linear.x = v
         cmd.twist.angular.z = omega
         self._cmd.publish(cmd)
-        sent_ns = self._stamp_ns
         self.commands_sent += 1
-        if self._newest_status_ns > sent_ns:
+        if self._newest_status_ns > self._stamp_ns:
             self.commands_late += 1
-        tick = self._wait_tick(self._stamp_ns, 'tick after %d ns' % self._stamp_ns)
+
+    def finish_advance(self):
+        sent_ns = self._stamp_ns
+        tick = self._wait_tick(sent_ns, 'tick after %d ns' % sent_ns)
         braked = self._safety_braked(sent_ns)
         status = tick.status
         if status.episode != self._episode or status.tick != self._tick + 1:

@@ -58,6 +58,11 @@ class Agent(abc.ABC):
     def observe(self, transition):
         """Store/learn from one transition; called once per control tick while training."""
 
+    def learn_ahead(self):
+        """Called after act() while the environment steps: may make now whatever part of
+        the coming observe() does not depend on the transition it brings, so that the two
+        overlap. It must leave every result of the run as it would be without it."""
+
     def end_episode(self):
         """Finish the episode (epsilon decays per episode); returns the episode's mean loss."""
         losses = self._episode_losses

@@ -11,6 +11,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from ..blas_threads import pin_blas_threads
 from .base import Agent
 from .flat_parameters import flatten_parameters
 from .network import QNetwork
@@ -31,6 +32,7 @@ class DQNAgent(Agent):
         # One thread: the networks are tiny, so thread start-up costs more than it saves,
         # and it keeps the two shared cores free for the simulator.
         torch.set_num_threads(1)
+        pin_blas_threads()
         # numpy computes its float limits lazily and warns if that happens after the flush.
         for dtype in (np.float16, np.float32, np.float64, np.longdouble):
             np.finfo(dtype)
@@ -47,6 +49,7 @@ class DQNAgent(Agent):
         self.double_dqn = bool(double_dqn)
         self.grad_clip_norm = float(grad_clip_norm)
         self.updates = 0
+        self._ahead = None  # learn_ahead()'s (batch indices, loss or None) per update
 
         self.online = QNetwork(self.state_dim, self.num_actions, hidden_layers)
         self.target = None
@@ -101,11 +104,40 @@ class DQNAgent(Agent):
         with torch.no_grad():
             return self.online(self._t_act_input)[0].numpy().copy()
 
+    def learn_ahead(self):
+        """Makes now the updates the coming observe() makes, as far as they do not read the
+        transition it brings: called while the environment steps, so the two overlap.
+
+        observe() adds the transition into one replay slot, then draws each update's batch.
+        The draws depend only on the replay's size and the RNG, so they are made here in the
+        same order; an update whose batch misses that slot reads exactly what it would read
+        after the add and runs now. From the first batch that holds the slot on, the updates
+        wait for observe(). The run is bit-identical either way.
+        """
+        self._ahead = []
+        if self.update_schedule != 'per_step':
+            return
+        size = min(len(self.replay) + 1, self.replay.capacity)
+        if size < self.learning_starts:
+            return
+        slot = self.replay.next_slot
+        blocked = False
+        for _ in range(self.updates_per_step):
+            indices = self.replay.sample_indices(self.batch_size, self.rng,
+                                                 replace=self.sample_with_replacement,
+                                                 size=size)
+            blocked = blocked or bool(np.any(indices == slot))
+            self._ahead.append((indices, None if blocked else self._learn_on(indices)))
+
     def observe(self, transition):
         self.replay.add(transition.state, transition.action, transition.reward,
                         transition.next_state, transition.done)
         self.total_steps += 1
-        if self.update_schedule == 'per_step' and len(self.replay) >= self.learning_starts:
+        ahead, self._ahead = self._ahead, None
+        if ahead is not None:
+            for indices, loss in ahead:
+                self._episode_losses.append(self._learn_on(indices) if loss is None else loss)
+        elif self.update_schedule == 'per_step' and len(self.replay) >= self.learning_starts:
             for _ in range(self.updates_per_step):
                 self._episode_losses.append(self.learn())
 
@@ -117,9 +149,11 @@ class DQNAgent(Agent):
 
     def learn(self):
         """One gradient step on a sampled batch; returns the loss."""
+        return self._learn_on(self.replay.sample_indices(
+            self.batch_size, self.rng, replace=self.sample_with_replacement))
+
+    def _learn_on(self, indices):
         _flush_denormals()
-        indices = self.replay.sample_indices(self.batch_size, self.rng,
-                                             replace=self.sample_with_replacement)
         self.replay.gather(indices, self._np_states, self._np_actions, self._np_rewards,
                            self._np_next, self._np_dones)
         predicted = self.online(self._t_states).gather(1, self._t_actions).squeeze(1)
@@ -135,6 +169,10 @@ class DQNAgent(Agent):
         if self.target is not None and self.updates % self.target_sync_every == 0:
             self.target.load_state_dict(self.online.state_dict())
         return float(loss.item())
+
+    def abort_episode(self):
+        super().abort_episode()
+        self._ahead = None
 
     def td_targets(self, rewards, next_states, dones):
         """r + gamma (1 - done) Q(s', a*) (Eq. 1 / Eq. 12): a* = argmax of the bootstrap
@@ -171,6 +209,7 @@ class DQNAgent(Agent):
             self.target.load_state_dict(state['target'])
         self.optimizer.load_state_dict(state['optimizer'])
         self.replay.load_state_dict(state['replay'])
+        self._ahead = None
 
     def policy_state_dict(self):
         return {'algorithm': self.algorithm,
