@@ -10,6 +10,7 @@ ekf_bench in the same `make bench`) split the wait further. `--safety` runs the 
 people track with the safety node in the loop (camera rendered every tick).
 """
 import argparse
+import csv
 import json
 import os
 import subprocess
@@ -18,6 +19,8 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
+from ekf_dqn_learning.run_io import WALL_CLOCK_COLUMNS  # noqa: E402
 
 
 def main():
@@ -33,6 +36,9 @@ def main():
     parser.add_argument('--keep', help='runs root to keep the run in (default: a temp dir)')
     parser.add_argument('--safety', action='store_true',
                         help='the safety node in the loop, on config/worlds/track_people.yaml')
+    parser.add_argument('--same-as', metavar='RUN_DIR',
+                        help='a run folder (e.g. --keep ROOT/bench of another commit) whose '
+                             'episodes.csv this run must equal in every column but wall clock')
     args = parser.parse_args()
 
     runs_root = args.keep or tempfile.mkdtemp(prefix='bench_training_')
@@ -82,7 +88,20 @@ def main():
                              ('of which EKF core', ekf_ms),
                              ('of which ROS transport and node overhead', transport)):
             print('| %s | %.3f ms/step (%.0f %%) |' % (label, value, 100 * value / per_step_ms))
-    return 0 if summary['status'] == 'completed' else 1
+    same = True
+    if args.same_as:
+        same = same_episodes(os.path.join(runs_root, 'bench'), args.same_as)
+        print('| episodes.csv equal to %s (all but %s) | %s |'
+              % (args.same_as, ', '.join(WALL_CLOCK_COLUMNS), 'yes' if same else 'NO'))
+    return 0 if summary['status'] == 'completed' and same else 1
+
+
+def same_episodes(run_dir, other_dir):
+    def rows(folder):
+        with open(os.path.join(folder, 'episodes.csv'), newline='') as stream:
+            return [{k: v for k, v in row.items() if k not in WALL_CLOCK_COLUMNS}
+                    for row in csv.DictReader(stream)]
+    return rows(run_dir) == rows(other_dir)
 
 
 if __name__ == '__main__':

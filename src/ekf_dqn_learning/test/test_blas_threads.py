@@ -17,8 +17,8 @@ print(sorted({p['num_threads'] for p in threadpool_info() if p['user_api'] == 'b
 
 
 def blas_threads_of_an_agent(**variables):
-    env = {k: v for k, v in os.environ.items() if k not in ('OPENBLAS_NUM_THREADS',
-                                                              'OMP_NUM_THREADS')}
+    unset = ('OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS')
+    env = {k: v for k, v in os.environ.items() if k not in unset}
     env.update(variables, PYTHONPATH=SRC)
     out = subprocess.run([sys.executable, '-c', PROBE], env=env, check=True,
                          stdout=subprocess.PIPE, universal_newlines=True).stdout
