@@ -43,16 +43,9 @@ section "safety node latency, frame + command to gated command (target <= 10 ms)
 section "learner step without ROS (act + observe, one batch-64 update)"
 (cd src/ekf_dqn_learning/src && /usr/bin/python3 -m ekf_dqn_learning.bench) || status=1
 
-# Per-tick core costs from the runs above, to split the training run's wait for the
-# environment into simulator, EKF and transport.
-sim_us=$(awk -F'|' '/no camera/ {gsub(/ /, "", $5); print 1e6 / $5}' "$out/sim.txt")
-ekf_us=$(awk '/predict \+ odometry update/ {o = $(NF-1)} /predict \+ GPS update/ {g = $(NF-1)}
-              END {print o + g}' "$out/ekf.txt")
-
 episodes="${BENCH_EPISODES:-150}"
 section "training run through the full ROS stack, EKF-DQN(p=1), $episodes episodes (target <= 180 s for 150)"
-/usr/bin/python3 scripts/bench_training.py --episodes "$episodes" --sim-us "$sim_us" \
-  --ekf-us "$ekf_us" || status=1
+/usr/bin/python3 scripts/bench_training.py --episodes "$episodes" || status=1
 
 safety_episodes="${BENCH_SAFETY_EPISODES:-20}"
 section "training run with the safety node in the loop, people track, $safety_episodes episodes (target >= 250 steps/s)"

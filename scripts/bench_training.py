@@ -4,10 +4,10 @@
 Brings up simulator + EKF + learner in lockstep (launch/navigation.launch, no camera
 subscriber, so no camera rendering) on a private master port, trains --episodes episodes
 of --algo, and prints a table: wall time, steps/s, and where the learner's wall time per
-step went (network forward pass and updates vs waiting for the environment, which is ROS
-transport + simulator + EKF). `--sim-us` and `--ekf-us` (per tick, from sim_bench and
-ekf_bench in the same `make bench`) split the wait further. `--safety` runs the same on the
-people track with the safety node in the loop (camera rendered every tick).
+step went: network forward pass, updates (most made while the simulator and the EKF step)
+and what is left of the wait for the environment. `--safety` runs the same on the people
+track with the safety node in the loop (camera rendered every tick); `--same-as` checks
+that the run's episodes.csv equals another's (e.g. the same command at another commit).
 """
 import argparse
 import csv
@@ -29,10 +29,6 @@ def main():
     parser.add_argument('--episodes', type=int, default=150)
     parser.add_argument('--seed', type=int, default=0)
     parser.add_argument('--port', type=int, default=11311 + 700 + os.getpid() % 200)
-    parser.add_argument('--sim-us', type=float, default=None,
-                        help='simulator core cost per tick (us), to split the wait')
-    parser.add_argument('--ekf-us', type=float, default=None,
-                        help='EKF core cost per tick (us), to split the wait')
     parser.add_argument('--keep', help='runs root to keep the run in (default: a temp dir)')
     parser.add_argument('--safety', action='store_true',
                         help='the safety node in the loop, on config/worlds/track_people.yaml')
@@ -61,7 +57,6 @@ def main():
         summary = json.load(stream)
     split = summary['wall_time_split']
     ms = split['ms_per_step']
-    per_step_ms = sum(ms.values())
     print('| training run (%s, %d episodes, seed %d%s) | value |'
           % (args.algo, args.episodes, args.seed,
              ', safety node, track_people' if args.safety else ''))
@@ -79,15 +74,8 @@ def main():
           % (ms['learn'], 100 * split['share']['learn']))
     print('| learner: state features | %.3f ms/step (%.0f %%) |'
           % (ms['features'], 100 * split['share']['features']))
-    print('| waiting for the environment | %.3f ms/step (%.0f %%) |'
-          % (ms['env'], 100 * split['share']['env']))
-    if args.sim_us is not None and args.ekf_us is not None:
-        sim_ms, ekf_ms = args.sim_us / 1e3, args.ekf_us / 1e3
-        transport = ms['env'] - sim_ms - ekf_ms
-        for label, value in (('of which simulator core', sim_ms),
-                             ('of which EKF core', ekf_ms),
-                             ('of which ROS transport and node overhead', transport)):
-            print('| %s | %.3f ms/step (%.0f %%) |' % (label, value, 100 * value / per_step_ms))
+    print('| waiting for the environment (what the overlapped update leaves of it) | '
+          '%.3f ms/step (%.0f %%) |' % (ms['env'], 100 * split['share']['env']))
     same = True
     if args.same_as:
         same = same_episodes(os.path.join(runs_root, 'bench'), args.same_as)

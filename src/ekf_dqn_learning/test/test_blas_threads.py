@@ -25,7 +25,8 @@ def blas_threads_of_an_agent(**variables):
     return out.strip()
 
 
-@pytest.mark.skipif(os.cpu_count() < 2, reason='one core: OpenBLAS starts with one thread')
+@pytest.mark.skipif(len(os.sched_getaffinity(0)) < 2,
+                    reason='one CPU: OpenBLAS starts with one thread anyway')
 def test_one_blas_thread_unless_openblas_num_threads_is_set():
     # OMP_NUM_THREADS alone does not decide it: Ray sets it in its workers.
     assert blas_threads_of_an_agent() == '[1]'

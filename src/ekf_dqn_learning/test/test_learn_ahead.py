@@ -77,7 +77,9 @@ def test_nothing_is_learnt_ahead_before_learning_starts_or_per_episode():
         assert counts == {'ahead': 0, 'after': 0}
 
 
-def test_an_aborted_episode_drops_what_was_learnt_ahead_for_it():
+def test_an_aborted_episode_forgets_the_updates_still_waiting_for_its_transition():
+    # The updates made ahead stay made: an aborted episode is replayed from the snapshot of
+    # the last episode boundary, which the trainer restores.
     agent = DQNAgent(3, 3, ExponentialSchedule(), seed=0, batch_size=4, learning_starts=4)
     for transition in transitions(10, 3):
         agent.observe(transition)
@@ -94,7 +96,15 @@ def test_a_trainer_run_is_the_same_with_and_without_learning_ahead(tmp_path, mon
     config = make_config(algorithm)
     config['dqn'].update(replay_capacity=150, batch_size=16, learning_starts=16,
                          updates_per_step=2)
+    calls = []
+    learn_ahead = DQNAgent.learn_ahead
+
+    def counted(agent):
+        calls.append(len(agent.replay))
+        return learn_ahead(agent)
+    monkeypatch.setattr(DQNAgent, 'learn_ahead', counted)
     ahead, _ = train(tmp_path, 'ahead', config)
+    assert len(calls) == ahead.agent.total_steps  # once a training step
     monkeypatch.setattr(DQNAgent, 'learn_ahead', Agent.learn_ahead)
     plain, _ = train(tmp_path, 'plain', config)
     rows = deterministic_rows(ahead.run.episodes.path)

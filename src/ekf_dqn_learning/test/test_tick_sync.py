@@ -2,7 +2,9 @@
 import itertools
 import os
 import threading
+import time
 
+import pytest
 import yaml
 
 from ekf_dqn_learning.tick_sync import STATUS_TOPIC, SharedTickAssembler, TickAssembler
@@ -83,16 +85,6 @@ def test_take_after_skips_earlier_ticks():
     assert asm.pending_stamps() == []
 
 
-def test_wait_take_wakes_when_another_thread_completes_the_tick():
-    asm = SharedTickAssembler(MANIFEST)
-    feed(asm, 10, [STATUS_TOPIC, 'gps/fix'])
-    late = threading.Timer(0.05, feed, (asm, 10, ['imu/data', 'wheel_odom']))
-    late.start()
-    tick = asm.wait_take(None, timeout=10.0)
-    late.join()
-    assert tick is not None and tick.stamp_ns == 10
-
-
 def test_wait_take_times_out_or_gives_up_and_says_what_is_missing():
     asm = SharedTickAssembler(MANIFEST, ['ekf/prediction'])
     feed(asm, 10, MANIFEST + (STATUS_TOPIC,))
@@ -124,11 +116,17 @@ def test_the_shared_arrival_table():
             assert released == event.get('expect', []), (case['name'], i)
 
 
-def test_wait_take_wakes_when_the_status_completes_the_tick():
+@pytest.mark.parametrize('first, last', [(MANIFEST, [STATUS_TOPIC]),
+                                         ((STATUS_TOPIC, 'gps/fix'), ['imu/data', 'wheel_odom'])])
+def test_the_message_that_completes_a_tick_wakes_the_waiting_consumer(first, last):
+    # Polling once a minute: a completion that did not wake the consumer would leave it
+    # asleep for that minute (the tick comes 0.05 s after the wait starts).
     asm = SharedTickAssembler(MANIFEST)
-    feed(asm, 10, MANIFEST)  # every sensor first, the manifest last
-    late = threading.Timer(0.05, feed, (asm, 10, [STATUS_TOPIC]))
+    feed(asm, 10, first)
+    late = threading.Timer(0.05, feed, (asm, 10, last))
+    started = time.monotonic()
     late.start()
-    tick = asm.wait_take(None, timeout=10.0)
+    tick = asm.wait_take(None, timeout=120.0, poll=60.0)
     late.join()
     assert tick is not None and tick.stamp_ns == 10
+    assert time.monotonic() - started < 30.0

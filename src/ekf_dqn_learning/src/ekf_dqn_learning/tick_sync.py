@@ -154,9 +154,10 @@ class SharedTickAssembler(TickAssembler):
             self._cond.notify_all()
 
     def wait_take(self, after_ns: Optional[int], timeout: float,
-                  give_up: Callable[[], bool] = lambda: False) -> Optional[Tick]:
+                  give_up: Callable[[], bool] = lambda: False,
+                  poll: float = 0.5) -> Optional[Tick]:
         """take(after_ns), waiting up to `timeout` wall seconds; None on time-out or when
-        `give_up()` turns true (checked at least twice a second)."""
+        `give_up()` turns true (checked at least every `poll` seconds)."""
         deadline = time.monotonic() + timeout
         with self._cond:
             while True:
@@ -166,7 +167,7 @@ class SharedTickAssembler(TickAssembler):
                 remaining = deadline - time.monotonic()
                 if remaining <= 0 or give_up():
                     return None
-                self._cond.wait(min(remaining, 0.5))
+                self._cond.wait(min(remaining, poll))
 
     def missing_after(self, after_ns: Optional[int]) -> set:
         """What the first tick stamped after `after_ns` still waits for."""

@@ -96,7 +96,8 @@ class LearnerNode:
             ekf_topic=node_params.ekf_state_topic(self.config),
             need_sonar=self.config['features']['sonar'],
             randomize_start=randomize_start, step_timeout=params['step_timeout'],
-            connect_timeout=params['connect_timeout'], safety=params['safety'])
+            connect_timeout=params['connect_timeout'], safety=params['safety'],
+            synchronous_commands=self.mode != 'demo')
         self.episode_pub = rospy.Publisher('learner/episode', EpisodeSummary, queue_size=10,
                                            latch=True)
         runs_root = os.path.abspath(params['runs_root'])

@@ -58,6 +58,20 @@ def node_responds(master, name):
         return False
 
 
+def _command_publisher(synchronous):
+    """nav/cmd_vel. Synchronous (queue_size None): the command goes out on the caller's
+    thread, with no hand-off to a sender thread per subscriber (a GIL switch each). In
+    lockstep one command is in flight at a time, so there is nothing to queue. The price: a
+    subscriber that stops reading (e.g. `rostopic echo | less`) blocks the publisher once
+    its socket buffer is full, after thousands of commands. So the demo, which people watch
+    that way, keeps rospy's queue. rospy warns about None as about a forgotten queue_size."""
+    if not synchronous:
+        return rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10, tcp_nodelay=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter('ignore', SyntaxWarning)
+        return rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=None, tcp_nodelay=True)
+
+
 class SimulatorLost(RuntimeError):
     """The simulator (or the EKF) stopped answering the lockstep protocol."""
 
@@ -66,7 +80,7 @@ class LockstepEnv(MissionEnv):
 
     def __init__(self, actions, datum, reward_fn, ekf_topic=None, need_sonar=False,
                  randomize_start=False, step_timeout=5.0, connect_timeout=30.0,
-                 reset_attempts=3, safety=False):
+                 reset_attempts=3, safety=False, synchronous_commands=True):
         super().__init__(reward_fn)
         self.actions = actions
         self.enu = EnuFrame(datum['latitude'], datum['longitude'], datum['altitude'])
@@ -87,6 +101,7 @@ class LockstepEnv(MissionEnv):
         self._last_seen = {}
         self._publishers = {}
         self._last_tick_s = None
+        self._sent_at = None
         # Realtime simulator (make demo): commands sent after the simulator had already
         # published the next tick, i.e. applied one tick late (in lockstep never).
         self._newest_status_ns = -1
@@ -99,6 +114,7 @@ class LockstepEnv(MissionEnv):
         self._held = {}
         self._start_yaw = 0.0
         self._odom_yaw0 = 0.0
+        self._cmd = _command_publisher(synchronous_commands)
         self._subs = [self._subscribe(GPS, NavSatFix), self._subscribe(IMU, Imu),
                       self._subscribe(ODOM, Odometry),
                       self._subscribe(START, PoseWithCovarianceStamped),
@@ -116,14 +132,6 @@ class LockstepEnv(MissionEnv):
         if safety:
             self._subs.append(rospy.Subscriber(SAFETY_STATUS, SafetyStatus, self._on_safety,
                                                queue_size=100, tcp_nodelay=True))
-        # Synchronous (queue_size None): the command goes out on this thread, with no hand-off
-        # to a sender thread per subscriber, a GIL switch each. In lockstep one command is in
-        # flight at a time, so there is nothing to queue; rospy warns about None as it would
-        # about a forgotten queue_size.
-        with warnings.catch_warnings():
-            warnings.simplefilter('ignore', SyntaxWarning)
-            self._cmd = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=None,
-                                        tcp_nodelay=True)
         self._reset = None
 
     # ------------------------------------------------------------------ callbacks
@@ -259,6 +267,7 @@ class LockstepEnv(MissionEnv):
         cmd.header.frame_id = 'base_link'
         cmd.twist.linear.x = v
         cmd.twist.angular.z = omega
+        self._sent_at = time.monotonic()
         self._cmd.publish(cmd)
         self.commands_sent += 1
         if self._newest_status_ns > self._stamp_ns:
@@ -266,7 +275,7 @@ class LockstepEnv(MissionEnv):
 
     def finish_advance(self):
         sent_ns = self._stamp_ns
-        tick = self._wait_tick(sent_ns, 'tick after %d ns' % sent_ns)
+        tick = self._wait_tick(sent_ns, 'tick after %d ns' % sent_ns, started=self._sent_at)
         braked = self._safety_braked(sent_ns)
         status = tick.status
         if status.episode != self._episode or status.tick != self._tick + 1:
@@ -294,8 +303,9 @@ class LockstepEnv(MissionEnv):
             raise SimulatorLost('sim/reset refused: %s' % resp.message)
         return resp
 
-    def _wait_tick(self, after_ns, what):
-        started = time.monotonic()
+    def _wait_tick(self, after_ns, what, started=None):
+        """`started`: when the tick was asked for (the command's send), for the stall report."""
+        started = time.monotonic() if started is None else started
         tick = self._assembler.wait_take(after_ns, self.step_timeout, rospy.is_shutdown)
         if tick is None:
             missing = self._assembler.missing_after(after_ns)

@@ -171,6 +171,9 @@ class DQNAgent(Agent):
         return float(loss.item())
 
     def abort_episode(self):
+        # Forgets the updates still waiting for the step that never came; those made ahead
+        # stay made, as the ones of the aborted episode's earlier steps do: the trainer
+        # replays an aborted episode from the last episode boundary's snapshot.
         super().abort_episode()
         self._ahead = None
 
