@@ -25,8 +25,9 @@ def generate(seeds, out):
 
 def test_the_committed_worlds_are_what_the_generator_writes(tmp_path):
     committed = sorted(glob.glob(os.path.join(COMMITTED, '*.yaml')))
-    assert len(committed) == 70  # rooms 1-10 (held out), 101-160 (multi-world training)
-    fresh = generate('1-10,101-160', tmp_path)
+    # Rooms 1-10 (held out), 101-169 and 171-201 (multi-world training; seed 170 has none).
+    assert len(committed) == 110
+    fresh = generate('1-10,101-169,171-201', tmp_path)
     assert [os.path.basename(p) for p in fresh] == [os.path.basename(p) for p in committed]
     for mine, theirs in zip(fresh, committed):
         with open(mine) as a, open(theirs) as b:
@@ -37,10 +38,10 @@ def test_check_world_accepts_the_committed_worlds_and_more_seeds(tmp_path):
     worlds = sorted(glob.glob(os.path.join(COMMITTED, '*.yaml'))) + generate('11-13', tmp_path)
     checked = subprocess.run([CHECK_WORLD, '--drive'] + worlds, capture_output=True, text=True)
     assert checked.returncode == 0, checked.stderr
-    assert checked.stdout.count('3 target(s) reachable') == 73, checked.stdout
+    assert checked.stdout.count('3 target(s) reachable') == 113, checked.stdout
     # The simulator's physics agrees with the generator's drive model: at most its 100 ticks.
     ticks = [int(line.rsplit(' in ', 1)[1].split()[0]) for line in checked.stdout.splitlines()]
-    assert len(ticks) == 73 and max(ticks) <= 100, checked.stdout
+    assert len(ticks) == 113 and max(ticks) <= 100, checked.stdout
 
 
 def test_check_world_drive_refuses_a_mission_the_three_actions_cannot_finish(tmp_path):

@@ -31,3 +31,9 @@ groups:
   - {name: multi_450_egocentric_60, label: "60 worlds, 450 episodes, sonar, egocentric",
      algo: study/ekf_dqn_p1_multiworld_egocentric_60, task: default, seeds: [0, 100, 101, 102],
      episodes: 450, change: "multi_450_egocentric, training_worlds: rooms 101-160"}
+  # One change on multi_450_egocentric_60: a hundred training rooms (101-169, 171-201). Run
+  # with OPENBLAS_NUM_THREADS=2, as the groups above were (before the learner's one-thread
+  # default), so that the seeds compare like for like.
+  - {name: multi_450_egocentric_100, label: "100 worlds, 450 episodes, sonar, egocentric",
+     algo: study/ekf_dqn_p1_multiworld_egocentric_100, task: default, seeds: [0, 100, 101, 102],
+     episodes: 450, change: "multi_450_egocentric_60, training_worlds: rooms 101-169, 171-201"}
