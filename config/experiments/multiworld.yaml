@@ -1,8 +1,9 @@
 # Issue 16 part 3 (b): one policy for many worlds. The default recipe trained on the
 # twenty generated rooms 101-120 (config/learner/study/ekf_dqn_p1_multiworld.yaml), the world
 # drawn per episode; greedy on the track after training, then on the held-out rooms 1-10:
-#   scripts/experiments.py config/experiments/multiworld.yaml
+#   OPENBLAS_NUM_THREADS=2 scripts/experiments.py config/experiments/multiworld.yaml
 #   scripts/cross_world_eval.py config/experiments/multiworld.yaml
+# (two BLAS threads: these runs were made with them, before the learner's one-thread default)
 # 150 episodes is the recipe's default (7.5 per world); 450 asks whether more help.
 description: the default recipe trained on twenty generated worlds, evaluated on held-out ones
 runs_root: runs/multiworld
