@@ -21,8 +21,11 @@ groups:
      episodes: 450,
      change: "multi_450 + features.sonar"}
   # One change on multi_450_sonar: an egocentric state (no map-frame x, y, no heading).
+  # Study seeds 103 and 104 were added to this group and the sixty-room one afterwards, to
+  # settle the sixty-room difference with six seeds.
   - {name: multi_450_egocentric, label: "20 worlds, 450 episodes, sonar, egocentric",
-     algo: study/ekf_dqn_p1_multiworld_egocentric, task: default, seeds: [0, 100, 101, 102],
+     algo: study/ekf_dqn_p1_multiworld_egocentric, task: default,
+     seeds: [0, 100, 101, 102, 103, 104],
      episodes: 450, change: "multi_450_sonar + features.position false, features.heading false"}
   # One change on multi_450_egocentric: twice the episodes.
   - {name: multi_900_egocentric, label: "20 worlds, 900 episodes, sonar, egocentric",
@@ -30,7 +33,8 @@ groups:
      episodes: 900, change: "multi_450_egocentric, 900 episodes"}
   # One change on multi_450_egocentric: sixty training rooms (101-160) instead of twenty.
   - {name: multi_450_egocentric_60, label: "60 worlds, 450 episodes, sonar, egocentric",
-     algo: study/ekf_dqn_p1_multiworld_egocentric_60, task: default, seeds: [0, 100, 101, 102],
+     algo: study/ekf_dqn_p1_multiworld_egocentric_60, task: default,
+     seeds: [0, 100, 101, 102, 103, 104],
      episodes: 450, change: "multi_450_egocentric, training_worlds: rooms 101-160"}
   # One change on multi_450_egocentric_60: a hundred training rooms (101-169, 171-201). Run
   # with OPENBLAS_NUM_THREADS=2, as the groups above were (before the learner's one-thread
