@@ -10,7 +10,6 @@ track with the safety node in the loop (camera rendered every tick); `--same-as`
 that the run's episodes.csv equals another's (e.g. the same command at another commit).
 """
 import argparse
-import csv
 import json
 import os
 import subprocess
@@ -20,7 +19,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
-from ekf_dqn_learning.run_io import WALL_CLOCK_COLUMNS  # noqa: E402
+from ekf_dqn_learning.run_io import WALL_CLOCK_COLUMNS, deterministic_rows  # noqa: E402
 
 
 def main():
@@ -78,18 +77,11 @@ def main():
           '%.3f ms/step (%.0f %%) |' % (ms['env'], 100 * split['share']['env']))
     same = True
     if args.same_as:
-        same = same_episodes(os.path.join(runs_root, 'bench'), args.same_as)
+        same = (deterministic_rows(os.path.join(runs_root, 'bench', 'episodes.csv'))
+                == deterministic_rows(os.path.join(args.same_as, 'episodes.csv')))
         print('| episodes.csv equal to %s (all but %s) | %s |'
               % (args.same_as, ', '.join(WALL_CLOCK_COLUMNS), 'yes' if same else 'NO'))
     return 0 if summary['status'] == 'completed' and same else 1
-
-
-def same_episodes(run_dir, other_dir):
-    def rows(folder):
-        with open(os.path.join(folder, 'episodes.csv'), newline='') as stream:
-            return [{k: v for k, v in row.items() if k not in WALL_CLOCK_COLUMNS}
-                    for row in csv.DictReader(stream)]
-    return rows(run_dir) == rows(other_dir)
 
 
 if __name__ == '__main__':

@@ -5,8 +5,6 @@ import signal
 import subprocess
 import time
 
-WALL_CLOCK_COLUMNS = ('wall_s', 'steps_per_s')
-
 
 def start_learner(name, config, runs_root, run_name, resume=False, step_timeout=10.0,
                   mode='train', safety=False, extra=()):
@@ -47,7 +45,3 @@ def read_rows(path):
         return []
     with open(path) as stream:
         return list(csv.DictReader(stream))
-
-
-def without_wall_clock(rows):
-    return [{k: v for k, v in row.items() if k not in WALL_CLOCK_COLUMNS} for row in rows]

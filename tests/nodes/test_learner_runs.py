@@ -12,11 +12,12 @@ import unittest
 
 import rospy
 import rostest
+from ekf_dqn_learning.run_io import without_wall_clock
 
 # catkin's devel-space relay runs this file from devel/lib: find the helpers beside it.
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 from learner_process import (finish, interrupt_after_rows, read_rows,  # noqa: E402
-                             start_learner, without_wall_clock)
+                             start_learner)
 
 PKG = 'ekf_dqn_system_tests'
 CONFIG = rospy.get_param('/learner_config', '')

@@ -1,4 +1,3 @@
-import csv
 import json
 import os
 import signal
@@ -8,7 +7,7 @@ import torch
 
 from ekf_dqn_learning.config import DEFAULTS, resolve
 from ekf_dqn_learning.errors import CheckpointError, ConfigError, LearnerError
-from ekf_dqn_learning.run_io import WALL_CLOCK_COLUMNS
+from ekf_dqn_learning.run_io import deterministic_rows
 from ekf_dqn_learning.trainer import Trainer
 from synthetic_env import PointRobotWorld
 
@@ -54,12 +53,6 @@ class InterruptingWorld(PointRobotWorld):
                 raise EnvironmentLost('simulator gone')
             os.kill(os.getpid(), signal.SIGTERM)
         return super().advance(action)
-
-
-def deterministic_rows(path):
-    with open(path, newline='') as stream:
-        rows = list(csv.DictReader(stream))
-    return [{k: v for k, v in row.items() if k not in WALL_CLOCK_COLUMNS} for row in rows]
 
 
 def train(tmp_path, name, config, env=None, resume=False, handle_signals=False):

@@ -143,6 +143,18 @@ _RUN_OUTPUTS = ('config.yaml', 'episodes.csv', 'summary.json', 'scores.png', ENV
                 'eval_episodes.csv', 'eval_summary.json', 'eval_trajectory.csv')
 
 
+def without_wall_clock(rows):
+    """episodes.csv rows (dicts) without the columns that measure wall time: what two runs
+    of the same seed and config must agree on."""
+    return [{k: v for k, v in row.items() if k not in WALL_CLOCK_COLUMNS} for row in rows]
+
+
+def deterministic_rows(path):
+    """without_wall_clock() of the episodes CSV at `path`."""
+    with open(path, newline='') as stream:
+        return without_wall_clock(csv.DictReader(stream))
+
+
 def read_json_file(path):
     """The JSON in `path`, or None when it is missing or torn."""
     try:
