@@ -36,6 +36,7 @@ from ekf_dqn_experiments import safety_suite as ss  # noqa: E402
 from ekf_dqn_experiments import stats  # noqa: E402
 from ekf_dqn_experiments.sweep import load_spec, read_json  # noqa: E402
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402
+from ekf_dqn_learning.run_io import policy_checkpoint  # noqa: E402
 
 FIRST_PORT = 11611
 EPISODES = 20
@@ -49,7 +50,7 @@ class CrossEval:
         self.algo = algo
         self.run_dir = os.path.join(root, '%s_on_%s' % (policy, world))
         self.name = os.path.basename(self.run_dir)
-        self.checkpoint = os.path.join(policy_dir, 'checkpoints', 'final.pt')
+        self.checkpoint = policy_checkpoint(policy_dir)
         self.world_file = world_file
         self.what = self.left()
 

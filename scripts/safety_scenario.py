@@ -29,6 +29,7 @@ from person_hits import breakdown, table  # noqa: E402
 
 from ekf_dqn_experiments import safety_report  # noqa: E402
 from ekf_dqn_experiments.launch_outcome import explain_log  # noqa: E402
+from ekf_dqn_learning.run_io import policy_checkpoint  # noqa: E402
 
 WORLD = os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')
 # The policy's task (navigation.launch's default): its control tick dates the trajectories.
@@ -117,7 +118,8 @@ def main():
             print('evaluating on track_people, %s people, %s (%d episodes)'
                   % (people, c, args.eval_episodes), flush=True)
             procs.append(launch(runs[c], [
-                'mode:=evaluate', 'checkpoint:=%s' % final, 'seed:=%d' % eval_seed,
+                'mode:=evaluate', 'checkpoint:=%s' % policy_checkpoint(policy),
+                'seed:=%d' % eval_seed,
                 'eval_episodes:=%d' % args.eval_episodes, 'world:=%s' % WORLD,
                 'people_yield:=%s' % yield_arg,
                 'safety:=%s' % str(c == 'safety_on').lower()] + extra, args.first_port))

@@ -36,6 +36,7 @@ from ekf_dqn_experiments import safety_suite as ss  # noqa: E402
 from ekf_dqn_experiments.sweep import Group, Job, Spec, format_duration, read_json  # noqa: E402
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402
 from ekf_dqn_learning.metrics import json_safe  # noqa: E402
+from ekf_dqn_learning.run_io import policy_checkpoint  # noqa: E402
 
 DEFAULT_SUITE = os.path.join(ROOT, 'config', 'experiments', 'safety_suite.yaml')
 FIRST_PORT = 11511
@@ -74,7 +75,7 @@ class EvalTask:
         self.scenario, self.setting = scenario, setting
         self.run_dir = suite.eval_dir(scenario, policy, seed, setting)
         self.name = '%s/%s_seed%d/%s' % (scenario.name, policy.name, seed, setting)
-        self.checkpoint = os.path.join(suite.policy_dir(policy, seed), 'checkpoints', 'final.pt')
+        self.checkpoint = policy_checkpoint(suite.policy_dir(policy, seed))
         self.seed = scenario.eval_seed + seed
         self.episodes = policy.episodes_on(scenario)
         self.args = scenario_args(suite, scenario)

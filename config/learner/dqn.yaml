@@ -22,3 +22,12 @@ dqn:
   target_sync_every: 500         # updates
   double_dqn: true
   loss: huber
+validation:
+  # Greedy validation rounds after episode 50, every 10 episodes and after the last (10
+  # greedy episodes each, the same every round); the run hands on the best round's network
+  # (checkpoints/selected.pt). On study seeds 100-109 this raised EKF-DQN(1)'s greedy success
+  # from 85.5 % to 98.5 % (>= 95 % in 9 of 10 seeds against 6) with training unchanged:
+  # docs/results/validation_study/validation_study.md.
+  every: 10
+  start: 50
+  episodes: 10

@@ -2,6 +2,11 @@
 # each training episode in one drawn from (seed, episode); greedy evaluation on ~world_file
 # (the track) and, by scripts/cross_world_eval.py, on the held-out rooms 1-10.
 extends: ../ekf_dqn_p1.yaml
+# These runs hand on their final network, as they did when docs/results/multiworld was made
+# (before validation became the default): validation drives ~world_file (the track), which
+# says little about held-out rooms.
+validation:
+  every: 0
 run:
   name: ekf_dqn_p1_multiworld
   training_worlds:

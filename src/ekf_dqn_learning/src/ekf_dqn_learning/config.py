@@ -123,6 +123,14 @@ DEFAULTS = {
         'huber_delta': 1.0,
         'grad_clip_norm': 0.0,
     },
+    # Greedy validation rounds during training; the best round's network is the run's policy
+    # (checkpoints/selected.pt, what evaluation and every consumer of a run drive). See
+    # validation.py for the episodes and the rule.
+    'validation': {
+        'every': 0,       # episodes between rounds; 0: no validation, the final network
+        'start': 0,       # the first round after this many episodes (and one after the last)
+        'episodes': 10,   # greedy episodes per round, the same ones every round
+    },
     'qlearning': {
         'alpha': 0.1,
         'state_features': ['x', 'y', 'v'],
@@ -148,13 +156,14 @@ _POSITIVE = (
     'features.num_targets', 'features.sonar_count', 'features.sonar_max_range',
     'robot.wheel_radius', 'robot.wheel_separation', 'dqn.learning_rate', 'dqn.batch_size',
     'dqn.replay_capacity', 'dqn.updates_per_step', 'dqn.target_sync_every',
-    'dqn.huber_delta', 'epsilon.linear_episodes',
+    'dqn.huber_delta', 'epsilon.linear_episodes', 'validation.episodes',
 )
 _NON_NEGATIVE = (
     # 0: the EKF's filtered state (EKF-DQN(0)); p >= 1: its p-step-ahead prediction.
     'features.prediction_horizon',
     'run.seed', 'run.eval_episodes', 'dqn.learning_starts', 'dqn.updates_per_episode',
     'dqn.grad_clip_norm', 'reward.collision_penalty', 'reward.target_bonus',
+    'validation.every', 'validation.start',
 )
 _UNIT_INTERVAL = ('learning.gamma', 'epsilon.start', 'epsilon.minimum', 'epsilon.decay',
                   'qlearning.alpha')

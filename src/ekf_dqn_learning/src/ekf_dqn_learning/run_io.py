@@ -100,6 +100,12 @@ class RunDirectory:
     def final_checkpoint_path(self):
         return os.path.join(self.checkpoint_dir, 'final.pt')
 
+    def selected_checkpoint_path(self):
+        return selected_checkpoint(self.path)
+
+    def policy_checkpoint(self):
+        return policy_checkpoint(self.path)
+
     def checkpoints(self):
         """{episodes done: path} of the periodic checkpoints on disk."""
         found = {}
@@ -139,8 +145,23 @@ class RunDirectory:
 
 
 ENVIRONMENT_FILE = 'environment.json'
+VALIDATION_FILE = 'validation.csv'
 _RUN_OUTPUTS = ('config.yaml', 'episodes.csv', 'summary.json', 'scores.png', ENVIRONMENT_FILE,
-                'eval_episodes.csv', 'eval_summary.json', 'eval_trajectory.csv')
+                'eval_episodes.csv', 'eval_summary.json', 'eval_trajectory.csv', VALIDATION_FILE)
+
+
+def selected_checkpoint(run_path):
+    """checkpoints/selected.pt of a run: the network of its best validation round."""
+    return os.path.join(str(run_path), 'checkpoints', 'selected.pt')
+
+
+def policy_checkpoint(run_path):
+    """The checkpoint a finished run hands on: its validation-selected network when it
+    validated (validation.every > 0), else its final one."""
+    selected = selected_checkpoint(run_path)
+    if os.path.isfile(selected):
+        return selected
+    return os.path.join(str(run_path), 'checkpoints', 'final.pt')
 
 
 def without_wall_clock(rows):

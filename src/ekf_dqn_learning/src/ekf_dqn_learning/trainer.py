@@ -18,9 +18,13 @@ from .agents import Transition, make_agent
 from .errors import CheckpointError, ConfigError, LearnerError
 from .features import FeatureExtractor
 from .metrics import EpisodeRecord, RunMetrics, WallTimeSplit, json_safe
-from .run_io import (ENVIRONMENT_FILE, RunDirectory, load_checkpoint, read_json_file,
-                     records_from_checkpoint, save_checkpoint, write_trajectory_csv)
-from .seeding import episode_seed, episode_world, seed_everything
+from .run_io import (ENVIRONMENT_FILE, VALIDATION_FILE, RunDirectory, load_checkpoint,
+                     read_json_file, records_from_checkpoint, save_checkpoint,
+                     write_trajectory_csv)
+from .seeding import (capture_global_rng, episode_seed, episode_world, restore_global_rng,
+                      seed_everything)
+from .validation import (ValidationRound, ValidationSchedule, selected_round, validation_seed,
+                         write_validation_csv)
 
 LOG = logging.getLogger(__name__)
 
@@ -73,9 +77,15 @@ class Trainer:
         self.handle_signals = handle_signals
         self.agent = None
         self.metrics = RunMetrics()
+        self.validation = ValidationSchedule.from_config(config)
+        self.validation_rounds = []
+        # Wall time of this process's rounds (a diagnostic, like wall_split).
+        self.validation_wall_s = 0.0
         # Where this process's wall time per step went (not checkpointed: a diagnostic).
         self.wall_split = WallTimeSplit()
         self._stop_requested = False
+        # What evaluate() drove, for eval_summary.json (checkpoint None: the network in memory).
+        self._evaluated = {}
 
     def request_stop(self):
         """Ask the loop to stop at the next tick (thread- and signal-handler-safe)."""
@@ -100,7 +110,12 @@ class Trainer:
             for episode in range(start, total):
                 record = self._run_episode(episode, learn=True)
                 self.metrics.add(record)
+                selected = self.validation.due(len(self.metrics), total) and self._validate()
                 snapshot = self._snapshot()
+                if selected:
+                    # Before the periodic checkpoint: a resume from that checkpoint never
+                    # finds an older network under selected.pt than its rounds name.
+                    save_checkpoint(self.run.selected_checkpoint_path(), snapshot)
                 # Checkpoint before the CSV row: a row on disk is always in a checkpoint
                 # too (with checkpoint_every 1), so a hard kill never strands one.
                 if len(self.metrics) % every == 0 or len(self.metrics) == total:
@@ -131,6 +146,7 @@ class Trainer:
         # A stop between an episode's end and its snapshot leaves one record more than the
         # snapshot; resume replays that episode, so report the snapshot.
         self.metrics = RunMetrics(self.metrics.records[:snapshot['episodes_done']])
+        self._restore_validation(snapshot)
         # The CSV may lack the snapshot's last row, or hold a row torn by the interrupt.
         self.run.episodes.rewrite(self.metrics.records)
         checkpoint = self._write_checkpoint(snapshot)
@@ -156,6 +172,7 @@ class Trainer:
             self.run.write_json(ENVIRONMENT_FILE, self.environment)
         self._build_agent()
         self.metrics = RunMetrics()
+        self.validation_rounds = []
         self.run.episodes.rewrite([])
         LOG.info('run %s: %s, %d features %s, %d actions, seed %d', self.run.path,
                  self.config['algorithm'], self.features.dim, list(self.features.names),
@@ -193,6 +210,7 @@ class Trainer:
             raise CheckpointError(path, 'holds %d episode records for %d episodes'
                                   % (len(records), payload['episodes_done']))
         self.metrics = RunMetrics(records)
+        self._restore_validation(payload)
         # The CSV may have rows past the checkpoint (episodes that will be replayed).
         self.run.episodes.rewrite(records)
         self.run.write_config(self.config)
@@ -255,7 +273,38 @@ class Trainer:
             'feature_names': list(self.features.names),
             'agent': self.agent.state_dict(),
             'records': [record.to_dict() for record in self.metrics.records],
+            'validation': [r.to_dict() for r in self.validation_rounds],
         })
+
+    # --------------------------------------------------------------- validation
+
+    def _validate(self):
+        """One greedy validation round of the network as it is now; True when it is the best
+        round so far (its network becomes selected.pt)."""
+        # Greedy acting may still draw (Q-learning breaks ties at random): put every stream
+        # back, so training continues as if the round had not happened.
+        agent_rng = self.agent.rng.bit_generator.state
+        global_rng = capture_global_rng()
+        run_seed = self.config['run']['seed']
+        started = time.perf_counter()
+        records = [self._run_episode(i, learn=False, seed=validation_seed(run_seed, i))
+                   for i in range(self.validation.episodes)]
+        self.validation_wall_s += time.perf_counter() - started
+        self.agent.rng.bit_generator.state = agent_rng
+        restore_global_rng(global_rng)
+        result = ValidationRound.from_records(len(self.metrics), records)
+        self.validation_rounds.append(result)
+        write_validation_csv(self.run.file(VALIDATION_FILE), self.validation_rounds)
+        best = selected_round(self.validation_rounds)
+        LOG.info('validation after %d episodes: %d/%d successes, return %.3f; selected: '
+                 'episode %d', result.episodes_done, result.successes, result.episodes,
+                 result.mean_return, best.episodes_done)
+        return best is result
+
+    def _restore_validation(self, snapshot):
+        self.validation_rounds = [ValidationRound(**r) for r in snapshot.get('validation', [])]
+        if self.validation.enabled:
+            write_validation_csv(self.run.file(VALIDATION_FILE), self.validation_rounds)
 
     def _write_checkpoint(self, snapshot):
         path = self.run.checkpoint_path(snapshot['episodes_done'])
@@ -284,9 +333,10 @@ class Trainer:
         training = self.worlds['training']
         return training[episode_world(self.config['run']['seed'], episode, len(training))]
 
-    def _run_episode(self, episode, learn, trajectory=None):
-        stream = TRAIN_SEED_STREAM if learn else EVAL_SEED_STREAM
-        seed = episode_seed(self.config['run']['seed'], episode, stream)
+    def _run_episode(self, episode, learn, trajectory=None, seed=None):
+        if seed is None:
+            stream = TRAIN_SEED_STREAM if learn else EVAL_SEED_STREAM
+            seed = episode_seed(self.config['run']['seed'], episode, stream)
         if self.worlds is None:
             obs = self.env.reset(seed)
         else:
@@ -333,9 +383,10 @@ class Trainer:
                 self.agent.observe(Transition(state, action, reward, next_state, terminal))
             # Sending is counted as waiting for the environment, learn_ahead() as learning
             # (the environment steps meanwhile, so that wait is what is left of it).
-            self.wall_split.add(act=t_send - t_act, env=t_features - t_env + t_ahead - t_send,
-                                features=t_learn - t_features,
-                                learn=time.perf_counter() - t_learn + t_env - t_ahead)
+            if learn:
+                self.wall_split.add(act=t_send - t_act, env=t_features - t_env + t_ahead - t_send,
+                                    features=t_learn - t_features,
+                                    learn=time.perf_counter() - t_learn + t_env - t_ahead)
             state = next_state
         if trajectory is not None:
             # Where the last action left the robot (no action follows: -1).
@@ -362,12 +413,16 @@ class Trainer:
     def evaluate(self, episodes=None, checkpoint=None):
         """Greedy (epsilon = 0) episodes without learning; writes eval_episodes.csv/.json.
 
-        Uses the trained agent in memory, else `checkpoint`, else the run's final (or latest)
-        checkpoint. Evaluation seeds are disjoint from the training seeds.
+        Drives `checkpoint` when given, else the run's validation-selected network when it
+        has one, else the trained agent in memory, else the run's final (or latest)
+        checkpoint. Evaluation seeds are disjoint from the training and validation seeds.
         """
         episodes = self.config['run']['eval_episodes'] if episodes is None else episodes
-        if checkpoint is not None or self.agent is None:
+        selected = os.path.isfile(self.run.selected_checkpoint_path())
+        if checkpoint is not None or self.agent is None or selected:
             self._load_for_evaluation(checkpoint)
+        else:
+            self._evaluated = {'checkpoint': None, 'episodes_done': len(self.metrics)}
         self.run.create()
         self.run.eval_episodes.rewrite([])
         metrics = RunMetrics()
@@ -380,14 +435,16 @@ class Trainer:
                      episodes, record.episode_return, record.success, record.targets_reached,
                      record.steps)
         write_trajectory_csv(self.run.file('eval_trajectory.csv'), trajectory)
-        summary = dict(metrics.summary(), algorithm=self.config['algorithm'], greedy=True)
+        summary = dict(metrics.summary(), algorithm=self.config['algorithm'], greedy=True,
+                       policy=self._evaluated)
         self.run.write_json('eval_summary.json', summary)
         return metrics
 
     def _load_for_evaluation(self, checkpoint):
         if checkpoint is None:
-            final = self.run.final_checkpoint_path()
-            checkpoint = final if os.path.isfile(final) else self.run.latest_checkpoint()
+            checkpoint = self.run.policy_checkpoint()
+            if not os.path.isfile(checkpoint):
+                checkpoint = self.run.latest_checkpoint()
             if checkpoint is None:
                 raise CheckpointError(self.run.checkpoint_dir, 'no checkpoint to evaluate')
             own_run = True
@@ -404,6 +461,8 @@ class Trainer:
             self.agent.load_state_dict(payload['agent'])
         except (KeyError, ValueError, RuntimeError) as exc:
             raise CheckpointError(checkpoint, 'does not fit this config: %s' % exc) from None
+        self._evaluated = {'checkpoint': os.path.basename(checkpoint),
+                           'episodes_done': payload['episodes_done']}
 
     # --------------------------------------------------------------------- demo
 
@@ -492,6 +551,11 @@ class Trainer:
             'features': list(self.features.names),
             'wall_time_split': self.wall_split.summary(),
         })
+        best = selected_round(self.validation_rounds)
+        if best is not None:
+            summary['validation'] = {'rounds': len(self.validation_rounds),
+                                     'selected': best.to_dict(),
+                                     'wall_s_this_process': self.validation_wall_s}
         self.run.write_json('summary.json', summary)
 
     def _plot(self):

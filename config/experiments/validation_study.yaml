@@ -1,0 +1,19 @@
+# Does keeping the best validated network instead of the final one make the greedy policy
+# reliable? (docs/results/validation_study/). The default recipe and the same recipe with
+# validation rounds (config/learner/study/select_by_validation.yaml) on the same study seeds
+# 100-109: training is the same episode for episode (validation does not learn or draw), so
+# the groups differ only in the network the 20 greedy evaluation episodes drive.
+#   scripts/experiments.py config/experiments/validation_study.yaml --jobs 2
+#   scripts/study_report.py config/experiments/validation_study.yaml
+# Seeds 0-4 are the report seeds (reproduce.yaml) and are never used here.
+description: the final network against the validation-selected one, study seeds 100-109
+runs_root: runs/validation_study
+results: docs/results/validation_study
+eval_episodes: 20
+groups:
+  - {name: final, label: "final network", algo: study/final_network, task: default,
+     seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
+     change: "the default: the network after the last episode"}
+  - {name: selected, label: "validation-selected network", algo: study/select_by_validation,
+     task: default, seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
+     change: "validation every 10 episodes from 50, 10 greedy episodes a round; the best round's network"}

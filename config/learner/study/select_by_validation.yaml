@@ -1,0 +1,12 @@
+# One change on the default as it was before validation became the default (ekf_dqn_p1.yaml
+# with validation.every 0): greedy validation rounds during training and the best round's
+# network as the run's policy (validation.py; the rule is fixed there). Rounds after episode
+# 50 (MA20 first reaches 7 near episode 55 on the study seeds), every 10 episodes, and after
+# the last: 11 rounds of 10 greedy episodes. These are the values dqn.yaml now holds.
+extends: ../ekf_dqn_p1.yaml
+run:
+  name: select_by_validation
+validation:
+  every: 10
+  start: 50
+  episodes: 10
