@@ -9,7 +9,8 @@ track policy is `make reproduce`'s EKF-DQN(1) run of seed 0 (skipped with a note
 is not there).
 The worlds are the track and each group's `world`, or the track and --eval-worlds (names
 under config/worlds/) for policies trained on many worlds (config/experiments/multiworld.yaml).
-Each (policy, world) cell is a greedy evaluation of the policy's final network, 20
+Each (policy, world) cell is a greedy evaluation of the policy's network (its validation-
+selected one when it validated, else its final one: run_io.policy_checkpoint), 20
 episodes, evaluation seed 0, in <runs_root>/cross/<policy>_on_<world>/. Resumable: a
 finished cell is skipped. Then <results>/cross_world.md: training and greedy success per
 world, and the matrix of greedy success (rows: trained on, columns: evaluated on); and
@@ -44,7 +45,7 @@ TRACK = 'track'
 
 
 class CrossEval:
-    """One (policy, world) cell: the policy's final network, greedy on the world."""
+    """One (policy, world) cell: the policy's network, greedy on the world."""
 
     def __init__(self, root, policy, policy_dir, algo, world, world_file):
         self.algo = algo

@@ -69,7 +69,8 @@ class TrainTask(SweepTask):
 
 
 class EvalTask:
-    """One (scenario, policy, seed, setting): the policy's final network, greedy."""
+    """One (scenario, policy, seed, setting): the policy's network (validation-selected
+    when the run validated, else final), greedy."""
 
     def __init__(self, suite, scenario, policy, seed, setting):
         self.scenario, self.setting = scenario, setting

@@ -160,7 +160,10 @@ def comparison_markdown(spec, pairs=COMPARISONS, n_resamples=10000, seed=0,
                      '%d of %d runs' % (len(reached), len(per_seed))])
     lines.append(markdown_table(['Group', 'First episode with MA20 >= %g' % threshold,
                                  'Reached'], rows))
-    lines += ['', '### Greedy success of each final model (epsilon = 0)', '']
+    lines += ['', '### Greedy success of each run\'s policy (epsilon = 0)', '',
+              'The policy is the network of the run\'s best greedy validation round when it '
+              'validated (validation.every > 0, the DQN family\'s default since 2026-12-22), '
+              'else its final network.', '']
     rows = []
     for name, g in groups.items():
         if not g['in_spec']:
