@@ -121,3 +121,47 @@ def test_bad_training_worlds_are_refused_by_name(tmp_path):
         training_worlds(make_config(training_worlds=['room']), '', 'cfg.yaml')
     with pytest.raises(ConfigError, match=r'run.training_worlds\[1\]'):
         resolve({'run': {'training_worlds': ['room', '']}})
+
+
+def test_validation_rounds_drive_their_own_worlds_in_turn(tmp_path):
+    config = make_config(episodes=4)
+    config['validation'].update(every=2, start=2, episodes=3)
+    env = SwitchingWorld()
+    plain_env = SwitchingWorld()
+    with_rooms = dict(worlds(), validation=[('room_b.yaml', [list(t) for t in
+                                                               ROOMS['room_b.yaml']]),
+                                            ('home.yaml', [list(t) for t in HOME])])
+    validated = Trainer(config, env, runs_root=str(tmp_path), run_name='v',
+                        handle_signals=False, worlds=with_rooms)
+    validated.train()
+    plain = Trainer(make_config(episodes=4), plain_env, runs_root=str(tmp_path), run_name='p',
+                    handle_signals=False, worlds=worlds())
+    plain.train()
+    rounds = ['room_b.yaml', 'home.yaml', 'room_b.yaml']
+    training = plain_env.resets
+    assert env.resets == training[:2] + rounds + training[2:] + rounds
+    assert deterministic_rows(validated.run.episodes.path) == \
+        deterministic_rows(plain.run.episodes.path)
+
+
+def test_validation_worlds_alone_keep_training_at_home(tmp_path):
+    write_world(tmp_path / 'home.yaml', HOME)
+    write_world(tmp_path / 'room_b.yaml', ROOMS['room_b.yaml'])
+    config = make_config()
+    config['features']['target_centres'] = [list(t) for t in HOME]
+    config['validation']['worlds'] = ['room_b']
+    found = training_worlds(config, str(tmp_path / 'home.yaml'), 'cfg.yaml')
+    assert found['training'] == [] and [p for p, _ in found['validation']] == \
+        [str(tmp_path / 'room_b.yaml')]
+    env = SwitchingWorld()
+    config['validation'].update(every=1, episodes=1)
+    found = {'home': ('home.yaml', found['home'][1]), 'training': [],
+             'validation': [('room_b.yaml', found['validation'][0][1])]}
+    Trainer(config, env, runs_root=str(tmp_path), run_name='h', handle_signals=False,
+            worlds=found).train(overwrite=True)
+    assert env.resets == ['home.yaml', 'room_b.yaml'] * 6
+    with pytest.raises(ConfigError, match=r'validation.worlds\[0\]'):
+        config['validation']['worlds'] = ['missing']
+        training_worlds(config, str(tmp_path / 'home.yaml'), 'cfg.yaml')
+    with pytest.raises(ConfigError, match=r'validation.worlds\[0\]'):
+        resolve({'validation': {'worlds': ['']}})

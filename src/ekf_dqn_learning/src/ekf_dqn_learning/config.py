@@ -130,6 +130,9 @@ DEFAULTS = {
         'every': 0,       # episodes between rounds; 0: no validation, the final network
         'start': 0,       # the first round after this many episodes (and one after the last)
         'episodes': 10,   # greedy episodes per round, the same ones every round
+        # Worlds the rounds drive, episode i in worlds[i % len] (names as run.training_worlds'),
+        # e.g. rooms neither trained on nor evaluated on; empty: ~world_file, as evaluation.
+        'worlds': [],
     },
     'qlearning': {
         'alpha': 0.1,
@@ -252,7 +255,7 @@ def _merge_checked(target, layer, schema, source, prefix):
 
 
 # Lists whose default is empty, so no element shows their type: strings, maybe none.
-_MAYBE_EMPTY_STRING_LISTS = ('run.training_worlds',)
+_MAYBE_EMPTY_STRING_LISTS = ('run.training_worlds', 'validation.worlds')
 
 
 def _coerce(value, expected, source, dotted):
@@ -318,10 +321,11 @@ def validate(config, source):
         if len(centre) != 2:
             raise ConfigError(source, 'each centre is [x, y] in metres',
                               key='features.target_centres[%d]' % i)
-    for i, name in enumerate(config['run']['training_worlds']):
-        if not isinstance(name, str) or not name:
-            raise ConfigError(source, 'each entry is a world file name, e.g. generated/room_101',
-                              key='run.training_worlds[%d]' % i)
+    for key in ('run.training_worlds', 'validation.worlds'):
+        for i, name in enumerate(get_path(config, key)):
+            if not isinstance(name, str) or not name:
+                raise ConfigError(source, 'each entry is a world file name, e.g. '
+                                  'generated/room_101', key='%s[%d]' % (key, i))
     if len(config['features']['position_center']) != 2:
         raise ConfigError(source, 'must be [x, y]', key='features.position_center')
     if any(width <= 0 for width in config['dqn']['hidden_layers']):

@@ -287,7 +287,8 @@ class Trainer:
         global_rng = capture_global_rng()
         run_seed = self.config['run']['seed']
         started = time.perf_counter()
-        records = [self._run_episode(i, learn=False, seed=validation_seed(run_seed, i))
+        records = [self._run_episode(i, learn=False, seed=validation_seed(run_seed, i),
+                                     world=self._validation_world(i))
                    for i in range(self.validation.episodes)]
         self.validation_wall_s += time.perf_counter() - started
         self.agent.rng.bit_generator.state = agent_rng
@@ -328,19 +329,24 @@ class Trainer:
     def _episode_world(self, episode, learn):
         """(world file, target centres) of an episode: a drawn training world when learning,
         the home world (~world_file) for greedy evaluation."""
-        if not learn:
-            return self.worlds['home']
         training = self.worlds['training']
+        if not learn or not training:
+            return self.worlds['home']
         return training[episode_world(self.config['run']['seed'], episode, len(training))]
 
-    def _run_episode(self, episode, learn, trajectory=None, seed=None):
+    def _validation_world(self, index):
+        """(world file, target centres) of validation episode `index`; None: ~world_file."""
+        validation = self.worlds['validation'] if self.worlds else []
+        return validation[index % len(validation)] if validation else None
+
+    def _run_episode(self, episode, learn, trajectory=None, seed=None, world=None):
         if seed is None:
             stream = TRAIN_SEED_STREAM if learn else EVAL_SEED_STREAM
             seed = episode_seed(self.config['run']['seed'], episode, stream)
         if self.worlds is None:
             obs = self.env.reset(seed)
         else:
-            world_file, centres = self._episode_world(episode, learn)
+            world_file, centres = world or self._episode_world(episode, learn)
             self.features.target_centres = [tuple(c) for c in centres]
             obs = self.env.reset(seed, world_file=world_file)
         wall_start = time.perf_counter()

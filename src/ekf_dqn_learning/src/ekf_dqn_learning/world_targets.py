@@ -39,27 +39,34 @@ def apply_world_targets(config, centres):
 
 
 def training_worlds(config, world_file, source, worlds_dir=''):
-    """The Trainer's `worlds` for run.training_worlds (None when it is empty): each name
-    resolved in `worlds_dir` (~worlds_dir; empty: ~world_file's folder), its target centres
-    read, and its target count checked against ~world_file's (the network's next-target
-    one-hot is sized by it)."""
-    names = config['run']['training_worlds']
-    if not names:
+    """The Trainer's `worlds` for run.training_worlds and validation.worlds (None when both
+    are empty): {'home': (~world_file, centres), 'training': [(file, centres)],
+    'validation': [(file, centres)]}. Each name is resolved in `worlds_dir` (~worlds_dir;
+    empty: ~world_file's folder), its target centres read, and its target count checked
+    against ~world_file's (the network's next-target one-hot is sized by it)."""
+    lists = {'training': ('run.training_worlds', config['run']['training_worlds']),
+             'validation': ('validation.worlds', config['validation']['worlds'])}
+    if not any(names for _, names in lists.values()):
         return None
-    if not world_file:
-        raise ConfigError(source, 'needs ~world_file (the names are relative to its '
-                          'folder, and evaluation runs in it)', key='run.training_worlds')
     home = (world_file, config['features']['target_centres'])
-    training = []
-    for i, name in enumerate(names):
-        base = worlds_dir or os.path.dirname(os.path.abspath(world_file))
-        path = os.path.join(base, name if name.endswith('.yaml') else name + '.yaml')
-        if not os.path.isfile(path):
-            raise ConfigError(source, 'no world file %s' % path,
-                              key='run.training_worlds[%d]' % i)
-        centres = load_target_centres(path)
-        if len(centres) != len(home[1]):
-            raise ConfigError(source, '%s has %d targets, ~world_file %s has %d' % (
-                path, len(centres), world_file, len(home[1])), key='run.training_worlds[%d]' % i)
-        training.append((path, centres))
-    return {'home': home, 'training': training}
+    worlds = {'home': home}
+    for what, (key, names) in lists.items():
+        if names and not world_file:
+            raise ConfigError(source, 'needs ~world_file (the names are relative to its '
+                              'folder, and evaluation runs in it)', key=key)
+        worlds[what] = [_world(name, '%s[%d]' % (key, i), home, worlds_dir, source)
+                        for i, name in enumerate(names)]
+    return worlds
+
+
+def _world(name, key, home, worlds_dir, source):
+    world_file = home[0]
+    base = worlds_dir or os.path.dirname(os.path.abspath(world_file))
+    path = os.path.join(base, name if name.endswith('.yaml') else name + '.yaml')
+    if not os.path.isfile(path):
+        raise ConfigError(source, 'no world file %s' % path, key=key)
+    centres = load_target_centres(path)
+    if len(centres) != len(home[1]):
+        raise ConfigError(source, '%s has %d targets, ~world_file %s has %d' % (
+            path, len(centres), world_file, len(home[1])), key=key)
+    return (path, centres)

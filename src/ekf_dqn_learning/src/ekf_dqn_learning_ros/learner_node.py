@@ -177,8 +177,9 @@ def environment(world_file, worlds=None):
     if world_file:
         env['world_sha256'] = _sha256(world_file)
         env['world'] = os.path.basename(world_file)
-    if worlds:
-        env['training_worlds_sha256'] = [_sha256(path) for path, _ in worlds['training']]
+    for what in ('training', 'validation'):
+        if worlds and worlds[what]:
+            env['%s_worlds_sha256' % what] = [_sha256(path) for path, _ in worlds[what]]
     return env
 
 
