@@ -128,9 +128,8 @@ def test_validation_rounds_drive_their_own_worlds_in_turn(tmp_path):
     config['validation'].update(every=2, start=2, episodes=3)
     env = SwitchingWorld()
     plain_env = SwitchingWorld()
-    with_rooms = dict(worlds(), validation=[('room_b.yaml', [list(t) for t in
-                                                               ROOMS['room_b.yaml']]),
-                                            ('home.yaml', [list(t) for t in HOME])])
+    room_b = ('room_b.yaml', [list(t) for t in ROOMS['room_b.yaml']])
+    with_rooms = dict(worlds(), validation=[room_b, ('home.yaml', [list(t) for t in HOME])])
     validated = Trainer(config, env, runs_root=str(tmp_path), run_name='v',
                         handle_signals=False, worlds=with_rooms)
     validated.train()
