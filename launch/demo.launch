@@ -8,7 +8,7 @@
        (learner_node mode demo: no exploration, no learning).
        roslaunch launch/demo.launch rviz:=true duration:=120 -->
   <arg name="policy" default="$(find ekf_dqn_learning)/models/demo_policy.pt"
-       doc="a policy file (scripts/export_policy.py) or a run's checkpoints/final.pt"/>
+       doc="a policy file (scripts/export_policy.py) or a run's checkpoints/selected.pt or final.pt"/>
   <arg name="world" default="$(dirname)/../config/worlds/track_people.yaml"/>
   <arg name="task" default="default" doc="config/tasks/TASK/: the tick the policy was trained on"/>
   <arg name="duration" default="0"

@@ -6,7 +6,7 @@
 #   make demo                         the committed policy, 120 sim s, headless
 #   make demo RVIZ=1                  with rviz (config/rviz/demo.rviz; needs rviz, a display)
 #   make demo DURATION=0              until Ctrl-C
-#   make demo POLICY=runs/NAME/checkpoints/final.pt RUN=mine SEED=3 RTF=2
+#   make demo POLICY=runs/NAME/checkpoints/selected.pt RUN=mine SEED=3 RTF=2
 # Variables (environment): RUN (folder of RUNS_ROOT, default demo; an earlier demo there is
 # replaced, a training run is refused), DURATION (sim s after which no new episode starts;
 # the episode then running ends first; 0: until Ctrl-C; default 120), POLICY (a policy file
@@ -39,7 +39,7 @@ refuse() { echo "make demo: $*" >&2; exit 2; }
 [[ $rtf =~ ^[0-9]+([.][0-9]+)?$ ]] && awk "BEGIN{exit !($rtf > 0)}" ||
   refuse "RTF must be a number > 0 (sim seconds per wall second), got '$rtf'"
 [[ $rviz =~ ^[01]$ ]] || refuse "RVIZ must be 0 or 1, got '$rviz'"
-[ -f "$policy" ] || refuse "POLICY: no file $policy (a policy file, or a run's checkpoints/final.pt)"
+[ -f "$policy" ] || refuse "POLICY: no file $policy (a policy file, or a run's checkpoints/selected.pt or final.pt)"
 [ -f "$world" ] || refuse "WORLD: no file $world"
 if [ "$rviz" = 1 ]; then
   command -v rviz >/dev/null ||
