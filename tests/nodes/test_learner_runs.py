@@ -60,6 +60,12 @@ class LearnerRuns(unittest.TestCase):
         checkpoints = sorted(os.listdir(os.path.join(folder, 'checkpoints')))
         self.assertIn('final.pt', checkpoints)
         self.assertIn('checkpoint_%06d.pt' % EPISODES, checkpoints)
+        # The smoke config validates after episodes 2 and 3 (one greedy episode a round).
+        rounds = read_rows(os.path.join(folder, 'validation.csv'))
+        self.assertEqual([int(r['episodes_done']) for r in rounds], [2, 3])
+        self.assertEqual(sum(int(r['selected']) for r in rounds), 1)
+        self.assertIn('selected.pt', checkpoints)
+        self.assertIn(summary['validation']['selected']['episodes_done'], (2, 3))
 
     def test_2_same_seed_same_csv(self):
         code, log = finish(start_learner('learner_b', self.config, self.root, 'b'),
@@ -107,7 +113,7 @@ class LearnerRuns(unittest.TestCase):
         self.assertEqual(without_wall_clock(read_rows(csv_path)),
                          without_wall_clock(self.straight))
 
-    def test_4_greedy_evaluation_of_the_final_checkpoint(self):
+    def test_4_greedy_evaluation_of_the_selected_checkpoint(self):
         code, log = finish(start_learner('learner_eval', self.config, self.root, 'a',
                                          mode='evaluate'), RUN_TIMEOUT)
         self.assertEqual(code, 0, log[-3000:])
@@ -115,7 +121,10 @@ class LearnerRuns(unittest.TestCase):
         self.assertEqual(len(rows), 2)
         self.assertTrue(all(float(r['epsilon']) == 0.0 for r in rows), rows)
         with open(os.path.join(self.run_folder('a'), 'eval_summary.json')) as stream:
-            self.assertEqual(json.load(stream)['episodes'], 2)
+            summary = json.load(stream)
+        self.assertEqual(summary['episodes'], 2)
+        # The run's policy: the network of its best validation round.
+        self.assertEqual(summary['policy']['checkpoint'], 'selected.pt')
         # Evaluation must not touch the training record.
         self.assertEqual(read_rows(os.path.join(self.run_folder('a'), 'episodes.csv')),
                          self.straight)
