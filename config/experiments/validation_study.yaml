@@ -17,3 +17,12 @@ groups:
   - {name: selected, label: "validation-selected network", algo: study/select_by_validation,
      task: default, seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
      change: "validation every 10 episodes from 50, 10 greedy episodes a round; the best round's network"}
+  # Added after the first two groups (and after make reproduce with 10-episode rounds, whose
+  # seed 2 lost 15 points to a round that won 10 of 10): 20 episodes a round. The rule, fixed
+  # before these runs: dqn.yaml takes 20 if this group has more seeds at >= 95 % greedy
+  # success than `selected` and a mean greedy success not lower; otherwise it keeps 10.
+  - {name: selected_20, label: "validation-selected network, 20 episodes a round",
+     algo: study/select_by_validation_20, task: default,
+     seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
+     change: "selected with 20 greedy episodes a validation round instead of 10"}
+
