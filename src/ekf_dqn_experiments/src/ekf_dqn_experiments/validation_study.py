@@ -69,13 +69,36 @@ def paired_summary(rows):
     return summary
 
 
-def validation_study_markdown(spec, final_group='final', selected_group='selected'):
-    rows = paired_seeds(spec, final_group, selected_group)
+def validation_study_markdown(spec, final_group='final', selected_group='selected',
+                              others=('selected_20',)):
+    """The paired table of `selected_group` against `final_group`, then one section per group
+    of `others` that the spec holds, against the final network and against selected_group."""
+    names = {g.name: g for g in spec.groups}
+    lines = _pair_section(spec, final_group, selected_group, 'final network', 'selected network')
+    for other in others:
+        if other not in names:
+            continue
+        lines += ['', '## %s' % (names[other].label or other), '']
+        lines += _pair_section(spec, final_group, other, 'final network', other)
+        rows = paired_seeds(spec, selected_group, other)
+        if rows:
+            s = paired_summary(rows)
+            lines.append('- %s minus %s: %+.1f points%s' % (
+                other, selected_group, s['diff_mean'],
+                (' (paired t = %.2f, p = %.3f; bootstrap 95 %% CI [%.1f, %.1f])'
+                 % (s['t'], s['p'], s['low'], s['high'])) if 't' in s else ''))
+    return '\n'.join(lines) + '\n'
+
+
+def _pair_section(spec, base, group, base_text, group_text):
+    rows = paired_seeds(spec, base, group)
+    if not rows:
+        return ['No seed is finished in both %s and %s yet.' % (base, group)]
     s = paired_summary(rows)
     lines = [
-        '| seed | training success % | first MA20 >= 7 | same training | greedy, final network % '
-        '| greedy, selected network % | selected round (episodes done) | validation successes '
-        'per round (episodes done: successes) |',
+        '| seed | training success %% | first MA20 >= 7 | same training | greedy, %s %% '
+        '| greedy, %s %% | selected round (episodes done) | validation successes '
+        'per round (episodes done: successes) |' % (base_text, group_text),
         '|---|---|---|---|---|---|---|---|',
     ]
     for r in rows:
@@ -86,12 +109,14 @@ def validation_study_markdown(spec, final_group='final', selected_group='selecte
             r['selected_greedy'], r['selected_round'] or '—', rounds))
     lines += ['', '- training identical (episodes.csv without wall-clock columns) in %d of %d '
               'seeds' % (s['same_training'], s['seeds']),
-              '- greedy success, final network: %s %%; greedy >= %.0f %% in %d of %d seeds'
-              % (s['final_text'], RELIABLE_GREEDY, s['final_reliable'], s['seeds']),
-              '- greedy success, selected network: %s %%; greedy >= %.0f %% in %d of %d seeds'
-              % (s['selected_text'], RELIABLE_GREEDY, s['selected_reliable'], s['seeds'])]
+              '- greedy success, %s: %s %%; greedy >= %.0f %% in %d of %d seeds'
+              % (base_text, s['final_text'], RELIABLE_GREEDY, s['final_reliable'], s['seeds']),
+              '- greedy success, %s: %s %%; greedy >= %.0f %% in %d of %d seeds'
+              % (group_text, s['selected_text'], RELIABLE_GREEDY, s['selected_reliable'],
+                 s['seeds'])]
     if 't' in s:
-        lines.append('- selected minus final: %+.1f points (paired t = %.2f, p = %.3f; '
+        lines.append('- %s minus %s: %+.1f points (paired t = %.2f, p = %.3f; '
                      'bootstrap 95 %% CI of the mean difference [%.1f, %.1f])'
-                     % (s['diff_mean'], s['t'], s['p'], s['low'], s['high']))
-    return '\n'.join(lines) + '\n'
+                     % (group_text, base_text, s['diff_mean'], s['t'], s['p'], s['low'],
+                        s['high']))
+    return lines
