@@ -71,4 +71,3 @@ def test_a_second_selection_is_compared_with_the_final_and_the_first(tmp_path):
     assert '## twenty a round' in text
     assert 'selected_20 minus selected: +0.0 points' in text
     assert text.count('| 100 | 25.0 |') == 2
-
