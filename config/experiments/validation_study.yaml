@@ -21,6 +21,8 @@ groups:
   # seed 2 lost 15 points to a round that won 10 of 10): 20 episodes a round. The rule, fixed
   # before these runs: dqn.yaml takes 20 if this group has more seeds at >= 95 % greedy
   # success than `selected` and a mean greedy success not lower; otherwise it keeps 10.
+  # Result: the same greedy success in every seed (98.5 %, 9 of 10 at >= 95 %; seed 102
+  # again picks the round after episode 70, 20 of 20 there, 85 % in evaluation): 10 kept.
   - {name: selected_20, label: "validation-selected network, 20 episodes a round",
      algo: study/select_by_validation_20, task: default,
      seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
