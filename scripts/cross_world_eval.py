@@ -56,7 +56,7 @@ class CrossEval:
         self.what = self.left()
 
     def left(self):
-        return DONE if ss.eval_complete(self.run_dir, EPISODES) else 'evaluate'
+        return DONE if ss.eval_complete(self.run_dir, EPISODES, self.checkpoint) else 'evaluate'
 
     def command(self, port):
         return evaluation_command(port, self.run_dir, self.checkpoint, 0, EPISODES, self.algo,

@@ -5,9 +5,9 @@ drives `track_people.yaml` for the same greedy episodes with the safety node on 
     scripts/safety_scenario.py [--seed 0] [--episodes 150] [--eval-episodes 50] [--jobs 2]
 
 1. trains runs/safety_scenario/policy (skipped when it has a final checkpoint);
-2. evaluates its final checkpoint on track_people.yaml, safety node on and off (same seed,
-   so the same starts and the same walkers), twice: with the world's people walking blind
-   (through a robot in their way) and with people who wait for it (`people_yield`);
+2. evaluates its policy (run_io.policy_checkpoint) on track_people.yaml, safety node on and
+   off (same seed, so the same starts and the same walkers), twice: with the world's people
+   walking blind (through a robot in their way) and with people who wait for it (`people_yield`);
 3. writes docs/results/safety_scenario.{md,json}.
 Each ROS graph has its own master port; its output is in <run folder>/launch.log.
 """

@@ -89,7 +89,8 @@ class EvalTask:
         self.what = self.left()
 
     def left(self):
-        return DONE if ss.eval_complete(self.run_dir, self.episodes) else 'evaluate'
+        return DONE if ss.eval_complete(self.run_dir, self.episodes, self.checkpoint) \
+            else 'evaluate'
 
     def command(self, port):
         return evaluation_command(port, self.run_dir, self.checkpoint, self.seed, self.episodes,

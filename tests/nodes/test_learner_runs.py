@@ -12,7 +12,7 @@ import unittest
 
 import rospy
 import rostest
-from ekf_dqn_learning.run_io import without_wall_clock
+from ekf_dqn_learning.run_io import load_checkpoint, without_wall_clock
 
 # catkin's devel-space relay runs this file from devel/lib: find the helpers beside it.
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
@@ -65,7 +65,10 @@ class LearnerRuns(unittest.TestCase):
         self.assertEqual([int(r['episodes_done']) for r in rounds], [2, 3])
         self.assertEqual(sum(int(r['selected']) for r in rounds), 1)
         self.assertIn('selected.pt', checkpoints)
-        self.assertIn(summary['validation']['selected']['episodes_done'], (2, 3))
+        chosen = [int(r['episodes_done']) for r in rounds if r['selected'] == '1']
+        self.assertEqual(summary['validation']['selected']['episodes_done'], chosen[0])
+        selected = load_checkpoint(os.path.join(folder, 'checkpoints', 'selected.pt'))
+        self.assertEqual(selected['episodes_done'], chosen[0])
 
     def test_2_same_seed_same_csv(self):
         code, log = finish(start_learner('learner_b', self.config, self.root, 'b'),

@@ -144,3 +144,22 @@ def test_summary_json_has_the_shape_the_issue_names(tmp_path):
                               'mean_episode_s'}
     assert data['suite'] == 'config/experiments/safety_suite.yaml'
     assert set(data['policies']) == {'track', 'people'}
+
+
+def test_an_evaluation_counts_as_done_only_for_the_network_it_drove(tmp_path):
+    import json
+    from ekf_dqn_learning.run_io import CSV_COLUMNS
+    run = tmp_path / 'cell'
+    run.mkdir()
+    (run / 'eval_episodes.csv').write_text(','.join(CSV_COLUMNS) + '\n' + '\n'.join(
+        ','.join(['0'] * len(CSV_COLUMNS)) for _ in range(3)) + '\n')
+    assert not ss.eval_complete(str(run), 3)  # no eval_summary.json yet
+    (run / 'eval_summary.json').write_text(json.dumps({'episodes': 3}))
+    # Written before eval_summary.json named its network: it drove final.pt.
+    assert ss.eval_complete(str(run), 3) and not ss.eval_complete(str(run), 4)
+    assert ss.eval_complete(str(run), 3, '/runs/p/checkpoints/final.pt')
+    assert not ss.eval_complete(str(run), 3, '/runs/p/checkpoints/selected.pt')
+    (run / 'eval_summary.json').write_text(json.dumps(
+        {'episodes': 3, 'policy': {'checkpoint': 'selected.pt', 'episodes_done': 140}}))
+    assert ss.eval_complete(str(run), 3, '/runs/p/checkpoints/selected.pt')
+    assert not ss.eval_complete(str(run), 3, '/runs/p/checkpoints/final.pt')

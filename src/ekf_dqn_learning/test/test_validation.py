@@ -135,3 +135,71 @@ def test_bad_validation_settings_are_refused_by_key(key, value):
     with pytest.raises(ConfigError, match='validation.%s' % key):
         from ekf_dqn_learning.config import resolve
         resolve({'validation': {key: value}, 'run': config['run']})
+
+
+def test_a_round_puts_back_the_global_random_streams_too(tmp_path, monkeypatch):
+    import random
+
+    import numpy as np
+    import torch
+    from ekf_dqn_learning.seeding import capture_global_rng
+    trainer, _ = train(tmp_path, 'drawing', with_validation('ekf_dqn', episodes=2))
+    run_episode = trainer._run_episode
+
+    def drawing_episode(episode, learn, trajectory=None, seed=None, world=None):
+        random.random(), np.random.random(), torch.rand(1)  # greedy code that draws
+        trainer.agent.rng.random()
+        return run_episode(episode, learn, trajectory, seed, world)
+    monkeypatch.setattr(trainer, '_run_episode', drawing_episode)
+    before = capture_global_rng(), trainer.agent.rng.bit_generator.state
+    trainer._validate()
+    after = capture_global_rng(), trainer.agent.rng.bit_generator.state
+    assert after[0]['python'] == before[0]['python']
+    assert after[0]['numpy'][1].tolist() == before[0]['numpy'][1].tolist()
+    assert torch.equal(after[0]['torch'], before[0]['torch'])
+    assert after[1] == before[1]
+
+
+def strip_validation(path):
+    import torch
+    payload = torch.load(path, map_location='cpu')
+    payload['config'].pop('validation')
+    payload.pop('validation')
+    torch.save(payload, path)
+
+
+def test_a_checkpoint_from_before_validation_resumes_and_evaluates(tmp_path):
+    straight, _ = train(tmp_path, 'straight', make_config('dqn'))
+    old, _ = train(tmp_path, 'old', make_config('dqn', episodes=4))
+    for name in os.listdir(old.run.checkpoint_dir):
+        strip_validation(os.path.join(old.run.checkpoint_dir, name))
+    evaluator = Trainer(make_config('dqn', episodes=4), PointRobotWorld(),
+                        runs_root=str(tmp_path), run_name='old', handle_signals=False)
+    assert len(evaluator.evaluate()) == 2
+    resumed, result = train(tmp_path, 'old', make_config('dqn'), resume=True)
+    assert result.completed
+    assert deterministic_rows(resumed.run.episodes.path) == \
+        deterministic_rows(straight.run.episodes.path)
+
+
+def test_ctrl_c_while_selected_pt_is_written_leaves_the_right_network(tmp_path, monkeypatch):
+    import ekf_dqn_learning.trainer as trainer_module
+    straight, _ = train(tmp_path, 'straight', with_validation())
+    chosen = load_checkpoint(straight.run.selected_checkpoint_path())['episodes_done']
+    real_save = trainer_module.save_checkpoint
+    writes = []
+
+    def interrupted_save(path, payload):
+        if path.endswith('selected.pt') and payload['episodes_done'] == chosen:
+            writes.append(path)
+            if len(writes) == 1:
+                raise KeyboardInterrupt()
+        real_save(path, payload)
+    monkeypatch.setattr(trainer_module, 'save_checkpoint', interrupted_save)
+    broken, result = train(tmp_path, 'broken', with_validation())
+    assert result.status == 'interrupted' and len(result.metrics) == chosen
+    monkeypatch.setattr(trainer_module, 'save_checkpoint', real_save)
+    assert load_checkpoint(broken.run.selected_checkpoint_path())['episodes_done'] == chosen
+    resumed, _ = train(tmp_path, 'broken', with_validation(), resume=True)
+    assert validation_rows(resumed) == validation_rows(straight)
+    assert resumed.evaluate().returns() == straight.evaluate().returns()

@@ -20,6 +20,7 @@ import yaml
 
 from ekf_dqn_learning.config import read_yaml_mapping
 from ekf_dqn_learning.errors import ConfigError
+from ekf_dqn_learning.run_io import read_json_file as read_json
 
 from .safety_report import fisher_p, read_episodes
 
@@ -226,11 +227,18 @@ def write_world(scenario, path):
     return path
 
 
-def eval_complete(run_dir, episodes):
-    """The evaluation in `run_dir` finished all its episodes."""
+def eval_complete(run_dir, episodes, checkpoint=None):
+    """The evaluation in `run_dir` finished all its episodes (of `checkpoint`'s network when
+    given: a cell made with a run's final.pt before the run had a selected.pt is redone)."""
     path = os.path.join(run_dir, 'eval_episodes.csv')
-    return os.path.isfile(os.path.join(run_dir, 'eval_summary.json')) and \
-        os.path.isfile(path) and len(read_episodes(path)) == episodes
+    summary = read_json(os.path.join(run_dir, 'eval_summary.json'))
+    if summary is None or not os.path.isfile(path) or len(read_episodes(path)) != episodes:
+        return False
+    if checkpoint is None:
+        return True
+    # Evaluations written before eval_summary.json named its network drove final.pt.
+    driven = (summary.get('policy') or {}).get('checkpoint') or 'final.pt'
+    return driven == os.path.basename(checkpoint)
 
 
 # ----------------------------------------------------------------------------- metrics

@@ -34,6 +34,10 @@ EVAL_SEED_STREAM = 1
 # Keys a resumed run may change: they decide how long and how it reports, not what it learns.
 _RESUMABLE_KEYS = ('episodes', 'checkpoint_every', 'keep_checkpoint_every', 'eval_episodes',
                    'plot', 'evaluate_after_training')
+# Config sections added after checkpoints were first written that do not change what a run
+# learns: a checkpoint without one takes the current config's (an older run resumed today
+# validates from then on), so it still resumes and evaluates.
+_SECTIONS_ADDED_LATER = ('validation',)
 
 
 class _StopRequested(Exception):
@@ -64,8 +68,9 @@ class Trainer:
                  handle_signals=True, environment=None, worlds=None):
         self.config = config
         self.env = env
-        # run.training_worlds: {'home': (file, target centres), 'training': [(file, centres)]};
-        # None: every episode in the simulator's world, as it was started.
+        # run.training_worlds and validation.worlds: {'home': (file, target centres),
+        # 'training': [(file, centres)], 'validation': [(file, centres)]}; None: every
+        # episode in the simulator's world, as it was started.
         self.worlds = worlds
         # What the run learns in besides its config (the task: control tick, episode
         # length, sensor noise, world); a resume in another environment is refused.
@@ -84,7 +89,7 @@ class Trainer:
         # Where this process's wall time per step went (not checkpointed: a diagnostic).
         self.wall_split = WallTimeSplit()
         self._stop_requested = False
-        # What evaluate() drove, for eval_summary.json (checkpoint None: the network in memory).
+        # What evaluate() drove, for eval_summary.json.
         self._evaluated = {}
 
     def request_stop(self):
@@ -147,6 +152,7 @@ class Trainer:
         # snapshot; resume replays that episode, so report the snapshot.
         self.metrics = RunMetrics(self.metrics.records[:snapshot['episodes_done']])
         self._restore_validation(snapshot)
+        self._repair_selected(snapshot)
         # The CSV may lack the snapshot's last row, or hold a row torn by the interrupt.
         self.run.episodes.rewrite(self.metrics.records)
         checkpoint = self._write_checkpoint(snapshot)
@@ -211,6 +217,7 @@ class Trainer:
                                   % (len(records), payload['episodes_done']))
         self.metrics = RunMetrics(records)
         self._restore_validation(payload)
+        self._repair_selected(payload)
         # The CSV may have rows past the checkpoint (episodes that will be replayed).
         self.run.episodes.rewrite(records)
         self.run.write_config(self.config)
@@ -251,6 +258,8 @@ class Trainer:
     def _check_resumable_config(self, stored, path):
         current = copy.deepcopy(self.config)
         stored = copy.deepcopy(stored)
+        for section in _SECTIONS_ADDED_LATER:
+            stored.setdefault(section, current[section])
         for key in _RESUMABLE_KEYS:
             current['run'].pop(key, None)
             stored['run'].pop(key, None)
@@ -281,8 +290,9 @@ class Trainer:
     def _validate(self):
         """One greedy validation round of the network as it is now; True when it is the best
         round so far (its network becomes selected.pt)."""
-        # Greedy acting may still draw (Q-learning breaks ties at random): put every stream
-        # back, so training continues as if the round had not happened.
+        # Greedy acting may still draw (Q-learning breaks ties at random), and so may code
+        # anywhere under it: put every stream back, so training continues as if the round had
+        # not happened.
         agent_rng = self.agent.rng.bit_generator.state
         global_rng = capture_global_rng()
         run_seed = self.config['run']['seed']
@@ -306,6 +316,21 @@ class Trainer:
         self.validation_rounds = [ValidationRound(**r) for r in snapshot.get('validation', [])]
         if self.validation.enabled:
             write_validation_csv(self.run.file(VALIDATION_FILE), self.validation_rounds)
+
+    def _repair_selected(self, snapshot):
+        """selected.pt for a snapshot whose own round is the best: a stop between taking the
+        snapshot and the end of writing selected.pt would otherwise leave the previous best
+        there, and no later round rewrites it."""
+        best = selected_round(self.validation_rounds)
+        if best is None or best.episodes_done != snapshot['episodes_done']:
+            return
+        path = self.run.selected_checkpoint_path()
+        try:
+            current = load_checkpoint(path)['episodes_done']
+        except CheckpointError:
+            current = None
+        if current != snapshot['episodes_done']:
+            save_checkpoint(path, snapshot)
 
     def _write_checkpoint(self, snapshot):
         path = self.run.checkpoint_path(snapshot['episodes_done'])
@@ -336,7 +361,7 @@ class Trainer:
 
     def _validation_world(self, index):
         """(world file, target centres) of validation episode `index`; None: ~world_file."""
-        validation = self.worlds['validation'] if self.worlds else []
+        validation = self.worlds.get('validation') if self.worlds else None
         return validation[index % len(validation)] if validation else None
 
     def _run_episode(self, episode, learn, trajectory=None, seed=None, world=None):
@@ -428,7 +453,8 @@ class Trainer:
         if checkpoint is not None or self.agent is None or selected:
             self._load_for_evaluation(checkpoint)
         else:
-            self._evaluated = {'checkpoint': None, 'episodes_done': len(self.metrics)}
+            self._evaluated = {'checkpoint': 'in memory (the final network)',
+                               'episodes_done': len(self.metrics)}
         self.run.create()
         self.run.eval_episodes.rewrite([])
         metrics = RunMetrics()

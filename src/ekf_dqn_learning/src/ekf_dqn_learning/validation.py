@@ -9,8 +9,11 @@ which reports on other episodes). The network of the best round is the run's sel
 (checkpoints/selected.pt). The rule, fixed before any result: most successes, then the higher
 mean return, then the later round.
 
-A round neither learns nor draws from the agent's or the global random streams (they are
-restored after it), so training is the same episode for episode with validation on or off.
+A round learns nothing and puts the agent's and the global random streams back as they were
+(greedy Q-learning draws to break ties), so training is the same episode for episode with
+validation on or off. A run shorter than `validation.start` has no round and hands on its
+final network. A resume that extends run.episodes keeps the round after the old last episode
+(an uninterrupted longer run has none there): its training is still the same.
 """
 
 import csv

@@ -178,7 +178,7 @@ def environment(world_file, worlds=None):
         env['world_sha256'] = _sha256(world_file)
         env['world'] = os.path.basename(world_file)
     for what in ('training', 'validation'):
-        if worlds and worlds[what]:
+        if worlds and worlds.get(what):
             env['%s_worlds_sha256' % what] = [_sha256(path) for path, _ in worlds[what]]
     return env
 
