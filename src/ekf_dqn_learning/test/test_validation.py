@@ -85,6 +85,9 @@ def test_validating_leaves_training_unchanged_and_selects_a_round(tmp_path, algo
     assert policy_checkpoint(validated.run.path) == validated.run.selected_checkpoint_path()
     assert policy_checkpoint(plain.run.path) == plain.run.final_checkpoint_path()
     assert not os.path.exists(plain.run.file('validation.csv'))
+    plain.evaluate()  # the network in memory, right after training: final.pt's
+    assert json.load(open(plain.run.file('eval_summary.json')))['policy'] == \
+        {'checkpoint': 'final.pt', 'episodes_done': 6}
 
 
 def test_evaluation_drives_the_selected_network(tmp_path):

@@ -453,7 +453,10 @@ class Trainer:
         if checkpoint is not None or self.agent is None or selected:
             self._load_for_evaluation(checkpoint)
         else:
-            self._evaluated = {'checkpoint': 'in memory (the final network)',
+            # Right after a finished run the network in memory is final.pt's.
+            finished = len(self.metrics) == self.config['run']['episodes'] and \
+                os.path.isfile(self.run.final_checkpoint_path())
+            self._evaluated = {'checkpoint': 'final.pt' if finished else 'in memory',
                                'episodes_done': len(self.metrics)}
         self.run.create()
         self.run.eval_episodes.rewrite([])
