@@ -101,10 +101,14 @@ class RunDirectory:
         return os.path.join(self.checkpoint_dir, 'final.pt')
 
     def selected_checkpoint_path(self):
-        return selected_checkpoint(self.path)
+        """The network of the run's best validation round."""
+        return os.path.join(self.checkpoint_dir, 'selected.pt')
 
     def policy_checkpoint(self):
-        return policy_checkpoint(self.path)
+        """The checkpoint a finished run hands on: its validation-selected network when it
+        validated (validation.every > 0), else its final one."""
+        selected = self.selected_checkpoint_path()
+        return selected if os.path.isfile(selected) else self.final_checkpoint_path()
 
     def checkpoints(self):
         """{episodes done: path} of the periodic checkpoints on disk."""
@@ -150,18 +154,10 @@ _RUN_OUTPUTS = ('config.yaml', 'episodes.csv', 'summary.json', 'scores.png', ENV
                 'eval_episodes.csv', 'eval_summary.json', 'eval_trajectory.csv', VALIDATION_FILE)
 
 
-def selected_checkpoint(run_path):
-    """checkpoints/selected.pt of a run: the network of its best validation round."""
-    return os.path.join(str(run_path), 'checkpoints', 'selected.pt')
-
-
 def policy_checkpoint(run_path):
-    """The checkpoint a finished run hands on: its validation-selected network when it
-    validated (validation.every > 0), else its final one."""
-    selected = selected_checkpoint(run_path)
-    if os.path.isfile(selected):
-        return selected
-    return os.path.join(str(run_path), 'checkpoints', 'final.pt')
+    """RunDirectory.policy_checkpoint() of the run folder `run_path`."""
+    run_path = os.path.normpath(str(run_path))
+    return RunDirectory(os.path.dirname(run_path), os.path.basename(run_path)).policy_checkpoint()
 
 
 def without_wall_clock(rows):
