@@ -11,6 +11,7 @@
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rosbag</test_depend>
+  <test_depend>roslib</test_depend>
   <test_depend>rosparam</test_depend>
   <test_depend>rosgraph</test_depend>
   <test_depend>ekf_dqn_msgs</test_depend>

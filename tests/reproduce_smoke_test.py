@@ -181,8 +181,10 @@ def ray_head(tmp_path_factory):
         time.sleep(0.5)
     assert status.returncode == 0, (tmp / 'head.log').read_text()[-3000:]
     yield '127.0.0.1:%d' % port
-    # `ray start --block` stops the cluster on SIGTERM; its processes are all in its group.
-    os.killpg(head.pid, signal.SIGTERM)
+    # `ray start --block` stops the cluster on a SIGTERM of its own: it drains the node
+    # through the GCS server, then stops its processes (about 2 s). A SIGTERM to the whole
+    # group would end the GCS server first and leave the drain waiting 30 s for it.
+    head.send_signal(signal.SIGTERM)
     try:
         head.wait(timeout=30)
     except subprocess.TimeoutExpired:

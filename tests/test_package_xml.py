@@ -8,8 +8,8 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 # Python modules that are not ROS packages of their own name.
 MODULE_PACKAGE = {'ekf_dqn_learning_ros': 'ekf_dqn_learning', 'yaml': 'python3-yaml',
                   'numpy': 'python3-numpy', 'scipy': 'python3-scipy'}
-STDLIB_OR_LOCAL = {'collections', 'csv', 'json', 'math', 'os', 'random', 'shutil', 'signal',
-                   'subprocess', 'sys', 'tempfile', 'threading', 'time', 'unittest',
+STDLIB_OR_LOCAL = {'collections', 'csv', 'functools', 'json', 'math', 'os', 'random', 'shutil',
+                   'signal', 'subprocess', 'sys', 'tempfile', 'threading', 'time', 'unittest',
                    'bag_replay', 'learner_process', 'lockstep_driver', 'stack_process'}
 
 
@@ -30,9 +30,10 @@ def used():
             top = module.split('.')[0]
             if top not in STDLIB_OR_LOCAL:
                 needed.add(MODULE_PACKAGE.get(top, top))
-        # Nodes started by package name: rosrun PKG / find_node('PKG', ...).
+        # Nodes started by package name: rosrun PKG / find_node('PKG', ...) /
+        # node_executable('PKG', ...).
         needed.update(re.findall(r"'rosrun', '(\w+)'", text))
-        needed.update(re.findall(r"find_node\('(\w+)'", text))
+        needed.update(re.findall(r"(?:find_node|node_executable)\('(\w+)'", text))
     for name in os.listdir(HERE):
         if name.endswith('.test'):
             with open(os.path.join(HERE, name)) as stream:

@@ -20,12 +20,19 @@ function(add_pytest_unit name cost)
   set_tests_properties(_ctest_${PROJECT_NAME}_pytest_${name} PROPERTIES COST ${cost})
 endfunction()
 
-# The ROS-free unit tests (pytest.ini's testpaths): the run-report file alone, everything
-# else in a second unit. `--ignore` instead of a list of files, so that a new test file is
-# in the second unit without anyone registering it.
+# The ROS-free unit tests (pytest.ini's testpaths), in units of 10-30 s of CPU so that the
+# pool can spread them over the cores: the two run-report files (each draws its figures
+# again and again), the learner's package, the repository's tests/ folder, and every other
+# package. Folders and `--ignore` instead of lists of files, so that a new test file is in
+# a unit without anyone registering it.
 set(report_bag src/ekf_dqn_experiments/test/test_report_bag.py)
-add_pytest_unit(report_bag 53 ${report_bag})
-add_pytest_unit(unit_tests 45 --ignore=${report_bag})
+set(report_damaged_bag src/ekf_dqn_experiments/test/test_report_damaged_bag.py)
+add_pytest_unit(report_bag 30 ${report_bag})
+add_pytest_unit(report_damaged_bag 30 ${report_damaged_bag})
+add_pytest_unit(learning_unit_tests 35 src/ekf_dqn_learning)
+add_pytest_unit(repository_unit_tests 30 tests)
+add_pytest_unit(unit_tests 15 src --ignore=src/ekf_dqn_learning --ignore=${report_bag}
+  --ignore=${report_damaged_bag})
 
 # The script tests: make run, make report, make demo, make reproduce in small, and an
 # episode from the install space (run_tests.sh makes that install space before ctest).

@@ -27,4 +27,5 @@
   <test_depend>yaml-cpp</test_depend>
   <test_depend>tf2_msgs</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslib</test_depend>
 </package>

@@ -5,11 +5,13 @@ import signal
 import subprocess
 import time
 
+from stack_process import node_executable
+
 
 def start_learner(name, config, runs_root, run_name, resume=False, step_timeout=10.0,
                   mode='train', safety=False, extra=()):
     """`extra`: more private parameters, as '_name:=value' arguments."""
-    cmd = ['rosrun', 'ekf_dqn_learning', 'learner_node', '__name:=' + name,
+    cmd = [node_executable('ekf_dqn_learning', 'learner_node'), '__name:=' + name,
            '_config:=' + config, '_runs_root:=' + runs_root, '_run_name:=' + run_name,
            '_resume:=' + ('true' if resume else 'false'), '_step_timeout:=%s' % step_timeout,
            '_mode:=' + mode, '_safety:=' + ('true' if safety else 'false')] + list(extra)

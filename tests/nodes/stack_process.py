@@ -3,13 +3,16 @@
 For tests that must kill or stop a node on purpose: a node that rostest launched and that
 dies is itself a test failure, a child process of the client is not. Each node gets its
 private parameters from the project's config files (as navigation.launch loads them),
-uploaded with the rosparam API before the process starts. `rosrun` execs the node, so
-the Popen pid is the node's own pid (kill -9 hits the node, not a wrapper shell).
+uploaded with the rosparam API before the process starts. Each node is started from the
+executable `rosrun` would exec (found once per process), so the Popen pid is the node's own
+pid (kill -9 hits the node, not a wrapper shell).
 """
+import functools
 import os
 import signal
 import subprocess
 
+import roslib.packages
 import rosparam
 
 SIM_FILES = ('sim.yaml', 'robot.yaml', 'sensors.yaml', 'datum.yaml')
@@ -26,6 +29,17 @@ def load_private_params(node_name, config_dir, files, extra=None):
         rosparam.upload_params(ns, {key: value})
 
 
+@functools.lru_cache(maxsize=None)
+def node_executable(package, name):
+    """The path `rosrun package name` runs. rosrun looks it up again on every start, in four
+    catkin_find processes (about 0.5 s of CPU); a test starts nodes dozens of times."""
+    found = roslib.packages.find_node(package, name)
+    if not found:
+        raise RuntimeError('no executable %s in package %s: is the workspace built and '
+                           'sourced?' % (name, package))
+    return found[0]
+
+
 def _start(cmd, log_path):
     log = open(log_path, 'w')
     proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
@@ -39,7 +53,7 @@ def start_simulator(name, config_dir, world_file, log_path, extra=None, remaps=(
     params = {'world_file': world_file, 'mode': 'lockstep'}
     params.update(extra or {})
     load_private_params(name, config_dir, SIM_FILES, params)
-    cmd = ['rosrun', 'ekf_dqn_sim', 'simulator_node', '__name:=' + name,
+    cmd = [node_executable('ekf_dqn_sim', 'simulator_node'), '__name:=' + name,
            'cmd_vel:=nav/cmd_vel'] + list(remaps)
     return _start(cmd, log_path)
 
@@ -49,7 +63,7 @@ def start_ekf(name, config_dir, log_path, mode='lockstep', extra=None, remaps=()
     params = {'mode': mode}
     params.update(extra or {})
     load_private_params(name, config_dir, EKF_FILES, params)
-    cmd = ['rosrun', 'ekf_dqn_estimation', 'ekf_node', '__name:=' + name,
+    cmd = [node_executable('ekf_dqn_estimation', 'ekf_node'), '__name:=' + name,
            'cmd_vel:=' + command_topic] + list(remaps)
     return _start(cmd, log_path)
 

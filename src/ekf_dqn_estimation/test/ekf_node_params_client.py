@@ -9,16 +9,20 @@ import subprocess
 import sys
 import unittest
 
+import roslib.packages
 import rospy
 import rostest
 
 TIMEOUT = 15.0
+# What `rosrun ekf_dqn_estimation ekf_node` runs, found once: rosrun would look it up again
+# for every case, in four catkin_find processes.
+EKF_NODE = roslib.packages.find_node('ekf_dqn_estimation', 'ekf_node')[0]
 
 
 class ParamsClient(unittest.TestCase):
 
     def run_node(self, name, *params):
-        cmd = ['rosrun', 'ekf_dqn_estimation', 'ekf_node', '__name:=' + name] + list(params)
+        cmd = [EKF_NODE, '__name:=' + name] + list(params)
         try:
             p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                timeout=TIMEOUT, universal_newlines=True)

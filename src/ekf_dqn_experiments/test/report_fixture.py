@@ -1,10 +1,11 @@
 """The recorded run of tests/fixtures/report_run/ (tests/fixtures/make_report_run.py) copied
-into a test's folder, and scripts/run_report_bag.py run on it."""
+into a test's folder, scripts/run_report_bag.py run on it, and the page it writes read."""
 
 import os
 import shutil
 import subprocess
 import sys
+from html.parser import HTMLParser
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
@@ -31,3 +32,42 @@ def rewrite_without(source, target, topic):
         for name, message, stamp in bag_in.read_messages():
             if name.lstrip('/') != topic:
                 bag_out.write(name, message, stamp)
+
+
+class Page(HTMLParser):
+    """The tables (lists of rows of cell texts) and image sources of index.html."""
+
+    def __init__(self, path):
+        super().__init__()
+        self.tables, self.images, self._row, self._cell = [], [], None, None
+        with open(path, encoding='utf-8') as stream:
+            self.text = stream.read()
+        self.feed(self.text)
+
+    def handle_starttag(self, tag, attrs):
+        if tag == 'table':
+            self.tables.append([])
+        elif tag == 'tr':
+            self._row = []
+        elif tag in ('td', 'th'):
+            self._cell = ''
+        elif tag == 'img':
+            self.images.append(dict(attrs)['src'])
+
+    def handle_endtag(self, tag):
+        if tag in ('td', 'th'):
+            self._row.append(self._cell.strip())
+            self._cell = None
+        elif tag == 'tr':
+            self.tables[-1].append(self._row)
+
+    def handle_data(self, data):
+        if self._cell is not None:
+            self._cell += data
+
+    def table(self, first_header):
+        return next(t for t in self.tables if t[0][0] == first_header)
+
+    def facts(self, index):
+        """The what/value tables: 0 the run's, 1.. the drawn episodes'."""
+        return [dict(t[1:]) for t in self.tables if t[0] == ['what', 'value']][index]
