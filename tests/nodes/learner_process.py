@@ -9,14 +9,15 @@ from stack_process import node_executable
 
 
 def start_learner(name, config, runs_root, run_name, resume=False, step_timeout=10.0,
-                  mode='train', safety=False, extra=()):
-    """`extra`: more private parameters, as '_name:=value' arguments."""
+                  mode='train', safety=False, extra=(), env=None):
+    """`extra`: more private parameters, as '_name:=value' arguments; `env`: more
+    environment variables."""
     cmd = [node_executable('ekf_dqn_learning', 'learner_node'), '__name:=' + name,
            '_config:=' + config, '_runs_root:=' + runs_root, '_run_name:=' + run_name,
            '_resume:=' + ('true' if resume else 'false'), '_step_timeout:=%s' % step_timeout,
            '_mode:=' + mode, '_safety:=' + ('true' if safety else 'false')] + list(extra)
     return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            universal_newlines=True)
+                            universal_newlines=True, env=dict(os.environ, **(env or {})))
 
 
 def finish(proc, timeout):

@@ -39,11 +39,18 @@ class LearnerInputs(unittest.TestCase):
                                                                        'robot.yaml')):
         """Starts learner `name` as navigation.launch would; returns its fatal message."""
         stack_process.load_private_params(name, self.config_dir, files, params)
+        # Python lists every module it imports on stderr: the refusal comes before torch's
+        # (over a second of CPU), so a bad input is refused at once.
         code, out = finish(start_learner(name, config or self.config, self.tmp, RUN,
-                                         extra=extra), EXIT_WITHIN)
+                                         extra=extra, env={'PYTHONPROFILEIMPORTTIME': '1'}),
+                           EXIT_WITHIN)
         self.assertEqual(code, 1, out[-3000:])
         fatal = [line for line in out.splitlines() if 'learner stopped' in line]
         self.assertTrue(fatal, out[-3000:])
+        imported = [line.rsplit('|', 1)[1].strip() for line in out.splitlines()
+                    if line.startswith('import time:')]
+        self.assertIn('rospy', imported)
+        self.assertNotIn('torch', imported)
         self.assertEqual(read_rows(os.path.join(self.tmp, RUN, 'episodes.csv')), [])
         self.assertNotIn('episode 1/', out)
         rospy.loginfo('learner_inputs: %s', fatal[-1])

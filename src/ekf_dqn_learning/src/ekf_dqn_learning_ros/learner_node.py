@@ -8,6 +8,7 @@ simulator into a flushed CSV and a checkpoint on disk.
 import hashlib
 import logging
 import os
+import signal
 import sys
 
 import rospy
@@ -17,9 +18,7 @@ from ekf_dqn_learning.actions import ActionSet
 from ekf_dqn_learning.config import load_config, resolve
 from ekf_dqn_learning.errors import LearnerError
 from ekf_dqn_learning.node_params import UNSET
-from ekf_dqn_learning.policy import read_policy
 from ekf_dqn_learning.reward import RewardFunction
-from ekf_dqn_learning.trainer import Trainer
 from ekf_dqn_learning.world_targets import (apply_world_targets, load_target_centres,
                                             training_worlds)
 from ekf_dqn_msgs.msg import EpisodeSummary
@@ -28,6 +27,19 @@ from .lockstep_env import LockstepEnv, SimulatorLost
 
 # The EKF node's horizon P (config/ekf.yaml prediction/horizon), relative to the learner.
 EKF_HORIZON_PARAM = 'ekf/prediction/horizon'
+
+
+def load_torch():
+    """Imports torch, which costs over a second of CPU: the node calls it once the parameters
+    and the config have been checked, so that a bad input is refused at once. A SIGINT
+    meanwhile (roslaunch stops every node when one fails at start) ends the process
+    quietly, as during the script's own imports (nodes/learner_node): nothing has started,
+    and torch's C extension would turn the KeyboardInterrupt into a RuntimeError."""
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: os._exit(130))
+    try:
+        import torch  # noqa: F401
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def private_param(name):
@@ -57,6 +69,8 @@ class LearnerNode:
             # The policy drives with the config it was trained with (its file holds it);
             # only the seed of the demo's episodes and the facts of the world change below.
             self.config_path = params['policy']
+            load_torch()
+            from ekf_dqn_learning.policy import read_policy
             self.policy = read_policy(self.config_path)
             self.config = resolve(self.policy.config, source=self.config_path)
             if params['seed'] != -1:
@@ -84,6 +98,8 @@ class LearnerNode:
             apply_world_targets(self.config, load_target_centres(world_file))
         worlds = training_worlds(self.config, world_file, self.config_path,
                                  worlds_dir=params['worlds_dir'])
+        load_torch()
+        from ekf_dqn_learning.trainer import Trainer
         self.resume = params['resume']
         self.overwrite = params['overwrite']
         self.checkpoint = params['checkpoint'] or None
