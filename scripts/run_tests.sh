@@ -15,6 +15,11 @@ source catkin_ws/devel/setup.bash
 set -u
 
 status=0
+# The pool runs more test units than there are cores, and OpenBLAS's extra threads spin
+# (sched_yield) between the small products of every numpy process: on this 2-core machine
+# one run report spent 1.5 s of CPU that way. One thread each; a test that is about BLAS
+# threads sets its own. The learner runs one thread unless told otherwise anyway.
+export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
 # How many test units run at once (make test TEST_JOBS=N).
 TEST_JOBS=${TEST_JOBS:-$(($(nproc) * 2))}
 # Wall time per section, printed with the summary: which part of `make test` costs what.

@@ -109,9 +109,20 @@ def test_make_passes_its_variables_quoted_and_exits_2_on_a_refusal(env, variable
     assert not os.path.exists(env['RUNS_ROOT'])
 
 
-def test_a_required_node_failing_fails_make_run_with_its_error_last(env, tmp_path):
+def broken_world(tmp_path):
+    """The track with a box of negative size: the learner reads its targets, the simulator
+    refuses it, so the simulator is the node that fails whichever starts first."""
+    with open(os.path.join(ROOT, 'config', 'worlds', 'track.yaml')) as stream:
+        text = stream.read()
+    bad = text.replace('size: [0.6, 0.6, 0.5]', 'size: [-0.6, 0.6, 0.5]', 1)
+    assert bad != text
     world = tmp_path / 'broken_world.yaml'
-    world.write_text('room: [1, 2\n')
+    world.write_text(bad)
+    return world
+
+
+def test_a_required_node_failing_fails_make_run_with_its_error_last(env, tmp_path):
+    world = broken_world(tmp_path)
     code, out = run(env, ALGO='dqn', RUN='broken', WORLD=str(world))
     assert code == 1, out[-3000:]
     last = out.strip().splitlines()[-3:]
@@ -124,8 +135,7 @@ def test_a_required_node_failing_fails_make_run_with_its_error_last(env, tmp_pat
 def test_make_run_exits_2_when_a_node_fails_and_names_run_sh_code(env, tmp_path):
     # README: run.sh exits 1 on a node failure; make turns any failed recipe into 2 and
     # prints run.sh's code after the node's error.
-    world = tmp_path / 'broken_world.yaml'
-    world.write_text('room: [1, 2\n')
+    world = broken_world(tmp_path)
     code, out = make_run(dict(env, WORLD=str(world)), 'ALGO=dqn', 'RUN=broken')
     assert code == 2, out[-3000:]
     last = out.strip().splitlines()[-2:]

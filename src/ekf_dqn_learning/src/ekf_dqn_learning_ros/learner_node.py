@@ -31,15 +31,8 @@ EKF_HORIZON_PARAM = 'ekf/prediction/horizon'
 
 def load_torch():
     """Imports torch, which costs over a second of CPU: the node calls it once the parameters
-    and the config have been checked, so that a bad input is refused at once. A SIGINT
-    meanwhile (roslaunch stops every node when one fails at start) ends the process
-    quietly, as during the script's own imports (nodes/learner_node): nothing has started,
-    and torch's C extension would turn the KeyboardInterrupt into a RuntimeError."""
-    previous = signal.signal(signal.SIGINT, lambda signum, frame: os._exit(130))
-    try:
-        import torch  # noqa: F401
-    finally:
-        signal.signal(signal.SIGINT, previous)
+    and the config have been checked, so that a bad input is refused at once."""
+    import torch  # noqa: F401
 
 
 def private_param(name):
@@ -216,12 +209,15 @@ def main():
     core_log.setLevel(logging.INFO)
     try:
         node = LearnerNode()
+        # Started: from here on Ctrl-C is a KeyboardInterrupt (nodes/learner_node ends the
+        # process quietly until now), which training turns into a checkpoint.
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         code = node.run()
     except (LearnerError, SimulatorLost) as exc:
         rospy.logfatal('learner stopped: %s', exc)
         code = 1
     except KeyboardInterrupt:
-        # Outside the training loop (start-up, evaluation): nothing to checkpoint.
+        # Outside the training loop (evaluation): nothing to checkpoint.
         rospy.logwarn('learner interrupted')
         code = 130
     rospy.signal_shutdown('learner finished')
