@@ -54,17 +54,10 @@ class Box:
         self.color, self.wall = color, wall
         self._cos, self._sin = math.cos(yaw), math.sin(yaw)
 
-    def distance(self, px, py):
-        """Distance from points (arrays) to this box's footprint (0 inside)."""
-        c, s = self._cos, self._sin
-        rx, ry = px - self.x, py - self.y
-        lx, ly = c * rx + s * ry, -s * rx + c * ry
-        return np.hypot(np.maximum(np.abs(lx) - self.sx / 2, 0.0),
-                        np.maximum(np.abs(ly) - self.sy / 2, 0.0))
-
     def point_distance(self, x, y):
-        """distance() of one point in plain floats: the drive check calls it every substep,
-        where numpy's per-call overhead would dominate."""
+        """Distance from one point to this box's footprint (0 inside), in plain floats: the
+        drive check calls it every substep, where numpy's per-call overhead would dominate.
+        clearance_field does the same for a grid."""
         rx, ry = x - self.x, y - self.y
         dx = max(abs(self._cos * rx + self._sin * ry) - self.sx / 2, 0.0)
         dy = max(abs(-self._sin * rx + self._cos * ry) - self.sy / 2, 0.0)
@@ -95,10 +88,27 @@ def walls(width, depth):
 
 
 def clearance_field(boxes, xs, ys):
+    """Distance from every grid point to the nearest box's footprint (0 inside). Four
+    buffers are reused for every box: a dozen fresh grid-sized arrays per box made the
+    generator spend a quarter of its CPU in the kernel, allocating and faulting pages."""
     gx, gy = np.meshgrid(xs, ys)
     field = np.full(gx.shape, np.inf)
-    for box in boxes:
-        field = np.minimum(field, box.distance(gx, gy))
+    rx, ry, lx, ly = (np.empty_like(gx) for _ in range(4))
+    for b in boxes:
+        np.subtract(gx, b.x, out=rx)
+        np.subtract(gy, b.y, out=ry)
+        np.multiply(b._cos, rx, out=lx)
+        lx += np.multiply(b._sin, ry, out=ly)
+        np.multiply(-b._sin, rx, out=rx)
+        rx += np.multiply(b._cos, ry, out=ly)          # rx now holds the box-frame y
+        np.abs(lx, out=lx)
+        lx -= b.sx / 2
+        np.maximum(lx, 0.0, out=lx)
+        np.abs(rx, out=rx)
+        rx -= b.sy / 2
+        np.maximum(rx, 0.0, out=rx)
+        np.hypot(lx, rx, out=lx)
+        np.minimum(field, lx, out=field)
     return field
 
 
