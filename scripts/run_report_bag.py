@@ -25,7 +25,7 @@ from ekf_dqn_experiments.bag_report import build_report  # noqa: E402
 from ekf_dqn_experiments.run_folder import RunFolderError  # noqa: E402
 
 
-def main():
+def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument('bag', help='the run.bag of a run (make run RECORD=1)')
@@ -34,7 +34,7 @@ def main():
     parser.add_argument('--episodes', help='e.g. "0,7,last" (default: first,best,last)')
     parser.add_argument('--world', help='world file (default: config/worlds/ + the name in '
                         "the run's environment.json)")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     run_dir = args.run or os.path.dirname(os.path.abspath(args.bag))
     out_dir = args.out or os.path.join(run_dir, 'report')
     if not os.path.isfile(args.bag):

@@ -1,10 +1,12 @@
 """The recorded run of tests/fixtures/report_run/ (tests/fixtures/make_report_run.py) copied
 into a test's folder, scripts/run_report_bag.py run on it, and the page it writes read."""
 
+import contextlib
+import functools
+import importlib.util
+import io
 import os
 import shutil
-import subprocess
-import sys
 from html.parser import HTMLParser
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -18,11 +20,23 @@ def copy_run(target):
     return str(target)
 
 
+@functools.lru_cache(maxsize=None)
+def _script():
+    """The report script as a module, loaded once: a process of its own per case spent
+    about 1.5 s of CPU importing matplotlib, scipy and rosbag before it read the bag."""
+    spec = importlib.util.spec_from_file_location('run_report_bag', SCRIPT)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 def report(bag, *args):
-    """(exit code, stdout, stderr) of the report script on `bag`."""
-    proc = subprocess.run([sys.executable, SCRIPT, str(bag)] + list(args),
-                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    return proc.returncode, proc.stdout, proc.stderr
+    """(exit code, stdout, stderr) of the report script's main() on `bag`, in this process
+    (the `make report` tests run it as a process of its own)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = _script().main([str(bag)] + [str(a) for a in args])
+    return code, out.getvalue(), err.getvalue()
 
 
 def rewrite_without(source, target, topic):
