@@ -29,12 +29,6 @@ from .lockstep_env import LockstepEnv, SimulatorLost
 EKF_HORIZON_PARAM = 'ekf/prediction/horizon'
 
 
-def load_torch():
-    """Imports torch, which costs over a second of CPU: the node calls it once the parameters
-    and the config have been checked, so that a bad input is refused at once."""
-    import torch  # noqa: F401
-
-
 def private_param(name):
     return rospy.get_param('~' + name)
 
@@ -62,7 +56,8 @@ class LearnerNode:
             # The policy drives with the config it was trained with (its file holds it);
             # only the seed of the demo's episodes and the facts of the world change below.
             self.config_path = params['policy']
-            load_torch()
+            # Here, not at the top: policy and trainer import torch (over a second of CPU),
+            # which waits until a bad parameter or config could have been refused.
             from ekf_dqn_learning.policy import read_policy
             self.policy = read_policy(self.config_path)
             self.config = resolve(self.policy.config, source=self.config_path)
@@ -91,7 +86,7 @@ class LearnerNode:
             apply_world_targets(self.config, load_target_centres(world_file))
         worlds = training_worlds(self.config, world_file, self.config_path,
                                  worlds_dir=params['worlds_dir'])
-        load_torch()
+        # Only now torch (through the trainer): every input above is checked without it.
         from ekf_dqn_learning.trainer import Trainer
         self.resume = params['resume']
         self.overwrite = params['overwrite']
