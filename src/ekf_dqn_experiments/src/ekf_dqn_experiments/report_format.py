@@ -4,6 +4,8 @@ markdown table, a group's label, and the lines that name the runs left out."""
 
 import math
 
+import numpy as np
+
 from .stats import PAPER_TABLE2, mean_ci95
 
 DASH = '—'
@@ -13,6 +15,17 @@ def fmt(value, digits=2, suffix=''):
     if value is None or (isinstance(value, float) and not math.isfinite(value)):
         return DASH
     return '%.*f%s' % (digits, value, suffix)
+
+
+def mean_and_seeds(per_seed, digits=1, suffix=''):
+    """'mean (v1, v2, ...)' of a {seed: value or None} dict, None values shown as DASH and
+    left out of the mean; 'missing' when there is no seed at all."""
+    values = [v for v in per_seed.values() if v is not None]
+    if not per_seed:
+        return 'missing'
+    mean = fmt(float(np.mean(values)), digits, suffix) if values else DASH
+    return '%s (%s)' % (mean, ', '.join(fmt(v, digits) if v is not None else DASH
+                                        for v in per_seed.values()))
 
 
 def fmt_mean_ci(values, digits=2):

@@ -5,7 +5,7 @@ threshold and mean wall time per run (study_data, study_markdown). ROS-free.
 
 import numpy as np
 
-from .report_format import DASH, fmt, markdown_table, missing_lines
+from .report_format import DASH, fmt, markdown_table, mean_and_seeds, missing_lines
 from .run_results import MA20_THRESHOLD, load_group_results
 
 
@@ -35,15 +35,6 @@ def config_text(group):
     return text + (' + world %s' % group.world if group.world else '')
 
 
-def _mean_and_seeds(per_seed, digits=1, suffix=''):
-    values = [v for v in per_seed.values() if v is not None]
-    if not per_seed:
-        return 'missing'
-    mean = fmt(float(np.mean(values)), digits, suffix) if values else DASH
-    return '%s (%s)' % (mean, ', '.join(fmt(v, digits) if v is not None else DASH
-                                        for v in per_seed.values()))
-
-
 def study_markdown(spec, threshold=MA20_THRESHOLD, last=0):
     """One row per group of the spec: change, config, seeds, training and greedy success,
     reward average (and, with `last`, the mean return of the last `last` episodes), first
@@ -51,14 +42,14 @@ def study_markdown(spec, threshold=MA20_THRESHOLD, last=0):
     rows = []
     missing = []
     for g in study_data(spec, threshold, last):
-        plateau = [_mean_and_seeds(g['last_return'], 2)] if last > 0 else []
+        plateau = [mean_and_seeds(g['last_return'], 2)] if last > 0 else []
         first = ', '.join(DASH if e is None else str(e)
                           for e in g['first_ma20_episode'].values()) or 'missing'
         rows.append([g['label'], g['change'] or DASH, g['config'],
                      '%d of %d' % (g['finished'], len(g['seeds'])),
-                     _mean_and_seeds(g['success_rate'], 1, ' %'),
-                     _mean_and_seeds(g['greedy_success_rate'], 1, ' %'),
-                     _mean_and_seeds(g['reward_average'], 2)] + plateau
+                     mean_and_seeds(g['success_rate'], 1, ' %'),
+                     mean_and_seeds(g['greedy_success_rate'], 1, ' %'),
+                     mean_and_seeds(g['reward_average'], 2)] + plateau
                     + [first, fmt(g['mean_wall_s'], 0)])
         missing += missing_lines(g['name'], g['missing'])
     plateau = ['Return, last %d episodes (mean; per seed)' % last] if last > 0 else []

@@ -1,0 +1,30 @@
+# Why do some seeds miss issue 16's training bar (>= 50 % training success)? On the study
+# seeds the default's training episodes 50-149 end on the man standing beside the black
+# target 2-22 times per seed, and on walls 2-36 times (scripts/episode_endings.py on
+# epsilon_study.yaml); the seeds below the bar meet him most (102: 22, 106: 18) or the
+# wall (104: 36), and epsilon x0.96's worst seeds meet him 46 and 41 times.
+# Two changes, each one change on today's default, each aimed at that cause:
+# - sonar: the sonar ring's 16 ranges in the state, so he and the walls can be seen;
+# - collision_penalty_2: a contact costs 2 instead of 1, so hitting him after two targets
+#   returns less than stopping short of him.
+#   scripts/experiments.py config/experiments/obstacle_study.yaml --jobs 2
+#   scripts/study_report.py config/experiments/obstacle_study.yaml
+#   scripts/episode_endings.py config/experiments/obstacle_study.yaml
+# Rule, fixed before the runs (the epsilon study's): a change is a candidate default only if
+# it has more seeds at >= 50 % training success than `selected`, no fewer seeds with MA20 >= 7
+# by episode 60 and no fewer at >= 95 % greedy success. Seeds 0-4 are the report seeds
+# (reproduce.yaml) and are never used here.
+description: seeing obstacles (sonar) or paying more for hitting them, study seeds 100-109
+runs_root: runs/validation_study
+results: docs/results/obstacle_study
+eval_episodes: 20
+groups:
+  - {name: selected, label: "default", algo: study/select_by_validation, task: default,
+     seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
+     change: "the default recipe with validation rounds (validation_study.yaml's runs)"}
+  - {name: sonar, label: "sonar in the state", algo: study/sonar, task: default,
+     seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
+     change: "the sonar ring's 16 ranges added to the state"}
+  - {name: collision_penalty_2, label: "collision penalty 2", algo: study/collision_penalty_2,
+     task: default, seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
+     change: "a collision costs 2 instead of 1"}

@@ -1,0 +1,8 @@
+# Default EKF-DQN(1) with a collision (wall, obstacle or person) costing 2 instead of Eq. 10's
+# 1: two targets and a contact with the man beside the third then return less than stopping
+# short of him, so the shortcut past him stops being a cheap local optimum.
+extends: ../ekf_dqn_p1.yaml
+run:
+  name: collision_penalty_2
+reward:
+  collision_penalty: 2.0

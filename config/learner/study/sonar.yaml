@@ -1,0 +1,8 @@
+# Default EKF-DQN(1) with the sonar ring's 16 ranges in the state (features.sonar): the man
+# standing beside the black target and the walls become visible to the network, instead of
+# being places it must learn from the penalty at (x, y) alone.
+extends: ../ekf_dqn_p1.yaml
+run:
+  name: sonar
+features:
+  sonar: true
