@@ -122,6 +122,8 @@ DEFAULTS = {
         'loss': 'mse',
         'huber_delta': 1.0,
         'grad_clip_norm': 0.0,
+        # Steps summed into each stored return before bootstrapping (1: one-step DQN).
+        'n_step': 1,
     },
     # Greedy validation rounds during training; the best round's network is the run's policy
     # (checkpoints/selected.pt, what evaluation and every consumer of a run drive). See
@@ -159,7 +161,7 @@ _POSITIVE = (
     'features.num_targets', 'features.sonar_count', 'features.sonar_max_range',
     'robot.wheel_radius', 'robot.wheel_separation', 'dqn.learning_rate', 'dqn.batch_size',
     'dqn.replay_capacity', 'dqn.updates_per_step', 'dqn.target_sync_every',
-    'dqn.huber_delta', 'epsilon.linear_episodes', 'validation.episodes',
+    'dqn.huber_delta', 'dqn.n_step', 'epsilon.linear_episodes', 'validation.episodes',
 )
 _NON_NEGATIVE = (
     # 0: the EKF's filtered state (EKF-DQN(0)); p >= 1: its p-step-ahead prediction.
@@ -335,6 +337,10 @@ def validate(config, source):
         # Double DQN picks with the online network and evaluates with the target one;
         # without a target network it silently degenerates to plain DQN.
         raise ConfigError(source, 'needs dqn.target_network: true', key='dqn.double_dqn')
+    if config['dqn']['n_step'] > 1 and not config['learning']['terminal_on_timeout']:
+        # An episode cut by its step limit would leave its last steps' returns unfinished,
+        # to be bootstrapped with fewer than n discounts; only terminal ends are handled.
+        raise ConfigError(source, 'needs learning.terminal_on_timeout: true', key='dqn.n_step')
     _validate_algorithm_source(config, source)
     _validate_qlearning(config['qlearning'], config['features'], source)
 

@@ -3,7 +3,7 @@
 Paper (Table 1, Section 6): MLP input-200-200-actions, Adam 1e-3, batch 64, replay 6000,
 MSE on r + gamma max_a Q(s', a), no target network. Options: target network with a sync
 period, Double DQN, Huber loss, gradient-norm clipping, several updates per step, updates
-at the end of each episode instead (Algorithm 1's placement), learning starts.
+at the end of each episode instead (Algorithm 1's placement), learning starts, n-step returns.
 EKF-DQN(p) is this class fed with EKF-predicted states (see features.py).
 """
 
@@ -27,7 +27,7 @@ class DQNAgent(Agent):
                  replay_capacity=6000, sample_with_replacement=False, learning_starts=64,
                  update_schedule='per_step', updates_per_step=1, updates_per_episode=50,
                  target_network=False, target_sync_every=500, double_dqn=False, loss='mse',
-                 huber_delta=1.0, grad_clip_norm=0.0):
+                 huber_delta=1.0, grad_clip_norm=0.0, n_step=1):
         super().__init__(num_actions, epsilon_schedule, seed)
         # One thread: the networks are tiny, so thread start-up costs more than it saves,
         # and it keeps the two shared cores free for the simulator.
@@ -48,6 +48,14 @@ class DQNAgent(Agent):
         self.target_sync_every = int(target_sync_every)
         self.double_dqn = bool(double_dqn)
         self.grad_clip_norm = float(grad_clip_norm)
+        # n-step returns: the replay holds (s_k, a_k, r_{k+1} + ... + gamma^(n-1) r_{k+n},
+        # s_{k+n}, done), bootstrapped with gamma^n; a terminal step stores the episode's last
+        # n - 1 states' returns to the end. n = 1 is one-step DQN (gamma ** 1 == gamma).
+        self.n_step = int(n_step)
+        if self.n_step < 1:
+            raise ValueError('n_step must be >= 1')
+        self.bootstrap_discount = self.gamma ** self.n_step
+        self._pending = []  # (state, action, reward) of this episode's steps not yet stored
         self.updates = 0
         self._ahead = None  # learn_ahead()'s (batch indices, loss or None) per update
 
@@ -79,7 +87,7 @@ class DQNAgent(Agent):
                    target_network=dcfg['target_network'],
                    target_sync_every=dcfg['target_sync_every'], double_dqn=dcfg['double_dqn'],
                    loss=dcfg['loss'], huber_delta=dcfg['huber_delta'],
-                   grad_clip_norm=dcfg['grad_clip_norm'])
+                   grad_clip_norm=dcfg['grad_clip_norm'], n_step=dcfg['n_step'])
 
     def _allocate_batch(self):
         # numpy arrays and the tensors viewing them share memory, so filling a batch is a
@@ -113,7 +121,12 @@ class DQNAgent(Agent):
         same order; an update whose batch misses that slot reads exactly what it would read
         after the add and runs now. From the first batch that holds the slot on, the updates
         wait for observe(). The run is bit-identical either way.
+        With n-step returns the transitions a step stores (none, one, or up to n at the end of
+        an episode) depend on the step, so nothing is made ahead.
         """
+        if self.n_step > 1:
+            self._ahead = None
+            return
         self._ahead = []
         if self.update_schedule != 'per_step':
             return
@@ -130,8 +143,8 @@ class DQNAgent(Agent):
             self._ahead.append((indices, None if blocked else self._learn_on(indices)))
 
     def observe(self, transition):
-        self.replay.add(transition.state, transition.action, transition.reward,
-                        transition.next_state, transition.done)
+        for stored in self._transitions_to_store(transition):
+            self.replay.add(*stored)
         self.total_steps += 1
         ahead, self._ahead = self._ahead, None
         if ahead is not None:
@@ -141,7 +154,28 @@ class DQNAgent(Agent):
             for _ in range(self.updates_per_step):
                 self._episode_losses.append(self.learn())
 
+    def _transitions_to_store(self, t):
+        if self.n_step == 1:
+            return [(t.state, t.action, t.reward, t.next_state, t.done)]
+        self._pending.append((np.array(t.state, copy=True), t.action, t.reward))
+        stored = []
+        if t.done:
+            while self._pending:
+                stored.append(self._pop_n_step(t.next_state, True))
+        elif len(self._pending) == self.n_step:
+            stored.append(self._pop_n_step(t.next_state, False))
+        return stored
+
+    def _pop_n_step(self, next_state, done):
+        state, action, _ = self._pending[0]
+        ret = sum(self.gamma ** i * r for i, (_, _, r) in enumerate(self._pending))
+        del self._pending[0]
+        return state, action, ret, next_state, done
+
     def end_episode(self):
+        # Every training episode ends on a terminal step (config.py refuses n-step returns
+        # with learning.terminal_on_timeout false), which stored all of its steps.
+        self._pending = []
         if self.update_schedule == 'per_episode' and len(self.replay) >= self.learning_starts:
             for _ in range(self.updates_per_episode):
                 self._episode_losses.append(self.learn())
@@ -176,9 +210,11 @@ class DQNAgent(Agent):
         # replays an aborted episode from the last episode boundary's snapshot.
         super().abort_episode()
         self._ahead = None
+        self._pending = []
 
     def td_targets(self, rewards, next_states, dones):
-        """r + gamma (1 - done) Q(s', a*) (Eq. 1 / Eq. 12): a* = argmax of the bootstrap
+        """r + gamma^n (1 - done) Q(s', a*) (Eq. 1 / Eq. 12; n = 1 but with n-step
+        returns): a* = argmax of the bootstrap
         network (the target network if any) for DQN, argmax of the online network evaluated
         by the target network for Double DQN."""
         with torch.no_grad():
@@ -189,7 +225,7 @@ class DQNAgent(Agent):
                 next_value = next_q.gather(1, chosen).squeeze(1)
             else:
                 next_value = next_q.max(dim=1).values
-            return rewards + self.gamma * (1.0 - dones) * next_value
+            return rewards + self.bootstrap_discount * (1.0 - dones) * next_value
 
     def state_dict(self):
         state = super().state_dict()
@@ -199,6 +235,7 @@ class DQNAgent(Agent):
             'target': self.target.state_dict() if self.target is not None else None,
             'optimizer': self.optimizer.state_dict(),
             'replay': self.replay.state_dict(),
+            'n_step_pending': [(s.copy(), a, r) for s, a, r in self._pending],
         })
         return state
 
@@ -212,6 +249,8 @@ class DQNAgent(Agent):
             self.target.load_state_dict(state['target'])
         self.optimizer.load_state_dict(state['optimizer'])
         self.replay.load_state_dict(state['replay'])
+        self._pending = [(np.array(s, copy=True), int(a), float(r))
+                         for s, a, r in state.get('n_step_pending', [])]
         self._ahead = None
 
     def policy_state_dict(self):

@@ -1,0 +1,95 @@
+"""n-step returns (dqn.n_step): what the replay stores, how it bootstraps, and that a run
+with them is still a function of its seed, straight or interrupted and resumed."""
+
+import numpy as np
+import pytest
+import torch
+
+from ekf_dqn_learning.agents import DQNAgent, Transition
+from ekf_dqn_learning.config import resolve
+from ekf_dqn_learning.errors import ConfigError
+from ekf_dqn_learning.run_io import deterministic_rows
+from ekf_dqn_learning.schedules import ExponentialSchedule
+from test_trainer import InterruptingWorld, make_config, train
+
+
+def state(i):
+    return np.full(2, float(i), dtype=np.float32)
+
+
+def episode(rewards):
+    """Transitions s_i -> s_{i+1} with reward rewards[i]; the last one is terminal."""
+    last = len(rewards) - 1
+    return [Transition(state(i), i % 3, r, state(i + 1), i == last)
+            for i, r in enumerate(rewards)]
+
+
+def stored(agent):
+    return [agent.replay.transition(i) for i in range(len(agent.replay))]
+
+
+def test_each_state_stores_its_n_step_return_and_the_end_stores_the_rest():
+    agent = DQNAgent(2, 3, ExponentialSchedule(), seed=0, gamma=0.5, n_step=3,
+                     learning_starts=100)
+    steps = episode([1.0, 2.0, 3.0, 4.0])
+    for t in steps[:2]:
+        agent.observe(t)
+    assert len(agent.replay) == 0  # s_0's return needs three rewards
+    agent.observe(steps[2])
+    s, a, r, s2, done = stored(agent)[0]
+    assert (s[0], a, r, s2[0], done) == (0.0, 0, 1.0 + 0.5 * 2.0 + 0.25 * 3.0, 3.0, False)
+    agent.observe(steps[3])  # terminal: s_1, s_2 and s_3 are stored with returns to the end
+    assert [(s[0], a, r, s2[0], done) for s, a, r, s2, done in stored(agent)[1:]] == [
+        (1.0, 1, 2.0 + 0.5 * 3.0 + 0.25 * 4.0, 4.0, True),
+        (2.0, 2, 3.0 + 0.5 * 4.0, 4.0, True),
+        (3.0, 0, 4.0, 4.0, True)]
+    agent.end_episode()
+    agent.observe(episode([5.0])[0])  # a one-step episode: nothing of the last one is left
+    assert stored(agent)[-1][2] == 5.0 and len(agent.replay) == 5
+
+
+def test_an_aborted_episode_leaves_nothing_pending():
+    agent = DQNAgent(2, 3, ExponentialSchedule(), seed=0, n_step=3, learning_starts=100)
+    for t in episode([1.0, 2.0, 3.0])[:2]:
+        agent.observe(t)
+    agent.abort_episode()
+    agent.observe(episode([7.0])[0])
+    assert [r for _, _, r, _, _ in stored(agent)] == [7.0]
+
+
+def test_the_bootstrap_is_discounted_by_gamma_to_the_n():
+    torch.manual_seed(0)
+    agent = DQNAgent(2, 3, ExponentialSchedule(), seed=0, gamma=0.9, n_step=4)
+    next_states = torch.tensor([[0.3, -0.2], [1.0, 0.5]])
+    with torch.no_grad():
+        best = agent.online(next_states).max(dim=1).values
+    targets = agent.td_targets(torch.tensor([1.0, 2.0]), next_states, torch.tensor([0.0, 1.0]))
+    assert torch.allclose(targets, torch.stack([1.0 + 0.9 ** 4 * best[0], torch.tensor(2.0)]))
+
+
+def test_n_step_needs_timeouts_to_be_terminal_and_at_least_one_step():
+    with pytest.raises(ConfigError, match='terminal_on_timeout'):
+        resolve({'dqn': {'n_step': 3}, 'learning': {'terminal_on_timeout': False}})
+    with pytest.raises(ConfigError, match='n_step'):
+        resolve({'dqn': {'n_step': 0}})
+
+
+def n_step_config():
+    config = make_config('dqn')
+    config['dqn']['n_step'] = 3
+    return config
+
+
+def test_a_run_with_n_step_returns_is_a_function_of_its_seed_even_when_resumed(tmp_path):
+    straight, _ = train(tmp_path, 'straight', n_step_config())
+    one_step, _ = train(tmp_path, 'one_step', make_config('dqn'))
+    rows = deterministic_rows(straight.run.episodes.path)
+    assert rows != deterministic_rows(one_step.run.episodes.path)
+    # Step 130 falls inside the third episode: the partial episode must be replayed.
+    broken, result = train(tmp_path, 'broken', n_step_config(),
+                           env=InterruptingWorld(at_step=130))
+    assert result.status == 'interrupted'
+    resumed, result = train(tmp_path, 'broken', n_step_config(), resume=True)
+    assert result.completed and deterministic_rows(resumed.run.episodes.path) == rows
+    for name, value in straight.agent.online.state_dict().items():
+        assert torch.equal(value, resumed.agent.online.state_dict()[name]), name
