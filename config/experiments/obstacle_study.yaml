@@ -28,3 +28,9 @@ groups:
   - {name: collision_penalty_2, label: "collision penalty 2", algo: study/collision_penalty_2,
      task: default, seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
      change: "a collision costs 2 instead of 1"}
+  # Added after the first two groups were started, before any n-step run: 3-step returns,
+  # one change on the default, the same rule. A contact's penalty then reaches the state
+  # three ticks (1.5 s) before it in one update, where a turn can still miss the man.
+  - {name: n_step_3, label: "3-step returns", algo: study/n_step_3, task: default,
+     seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
+     change: "3-step returns (dqn.n_step: 3) instead of one-step"}
