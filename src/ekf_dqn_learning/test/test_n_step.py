@@ -93,3 +93,30 @@ def test_a_run_with_n_step_returns_is_a_function_of_its_seed_even_when_resumed(t
     assert result.completed and deterministic_rows(resumed.run.episodes.path) == rows
     for name, value in straight.agent.online.state_dict().items():
         assert torch.equal(value, resumed.agent.online.state_dict()[name]), name
+
+
+def test_with_n_step_returns_every_update_is_made_ahead_and_changes_nothing():
+    from test_learn_ahead import count_updates, transitions
+
+    def agent():
+        torch.manual_seed(0)
+        return DQNAgent(3, 3, ExponentialSchedule(), seed=5, batch_size=8, learning_starts=8,
+                        replay_capacity=24, hidden_layers=(16, 16), n_step=3,
+                        updates_per_step=2, target_network=True, target_sync_every=7,
+                        double_dqn=True)
+    plain, ahead = agent(), agent()
+    counts = count_updates(ahead)
+    for transition in transitions(120, 3):  # every 9th is terminal; the replay wraps
+        plain.act(transition.state)
+        plain.observe(transition)
+        ahead.act(transition.state)
+        ahead.learn_ahead()
+        ahead.observe(transition)
+        if transition.done:
+            assert repr(plain.end_episode()) == repr(ahead.end_episode())  # nan before updates
+    assert plain.updates == ahead.updates > 0
+    assert counts == {'ahead': ahead.updates, 'after': 0}  # none waits for the step
+    for name, value in plain.online.state_dict().items():
+        assert torch.equal(value, ahead.online.state_dict()[name]), name
+    assert [plain.replay.transition(i)[2] for i in range(24)] == \
+        [ahead.replay.transition(i)[2] for i in range(24)]

@@ -121,14 +121,14 @@ class DQNAgent(Agent):
         same order; an update whose batch misses that slot reads exactly what it would read
         after the add and runs now. From the first batch that holds the slot on, the updates
         wait for observe(). The run is bit-identical either way.
-        With n-step returns the transitions a step stores (none, one, or up to n at the end of
-        an episode) depend on the step, so nothing is made ahead.
+        With n-step returns a step's updates read the replay as it was before the step (see
+        observe()), so all of them are made here.
         """
-        if self.n_step > 1:
-            self._ahead = None
-            return
         self._ahead = []
         if self.update_schedule != 'per_step':
+            return
+        if self.n_step > 1:
+            self._ahead = [(None, loss) for loss in self._updates_before_storing()]
             return
         size = min(len(self.replay) + 1, self.replay.capacity)
         if size < self.learning_starts:
@@ -143,10 +143,23 @@ class DQNAgent(Agent):
             self._ahead.append((indices, None if blocked else self._learn_on(indices)))
 
     def observe(self, transition):
-        for stored in self._transitions_to_store(transition):
-            self.replay.add(*stored)
-        self.total_steps += 1
         ahead, self._ahead = self._ahead, None
+        if self.n_step > 1:
+            # A step stores none, one or (ending an episode) up to n transitions, which
+            # learn_ahead() cannot know, so its updates sample the replay as it was before
+            # the step stores any: then they never wait for the step. (The one-step order,
+            # store then update, is kept for n = 1: every result so far was made with it.)
+            if ahead is None:
+                self._episode_losses.extend(self._updates_before_storing())
+            else:
+                self._episode_losses.extend(loss for _, loss in ahead)
+            for stored in self._transitions_to_store(transition):
+                self.replay.add(*stored)
+            self.total_steps += 1
+            return
+        self.replay.add(transition.state, transition.action, transition.reward,
+                        transition.next_state, transition.done)
+        self.total_steps += 1
         if ahead is not None:
             for indices, loss in ahead:
                 self._episode_losses.append(self._learn_on(indices) if loss is None else loss)
@@ -154,9 +167,12 @@ class DQNAgent(Agent):
             for _ in range(self.updates_per_step):
                 self._episode_losses.append(self.learn())
 
+    def _updates_before_storing(self):
+        if self.update_schedule != 'per_step' or len(self.replay) < self.learning_starts:
+            return []
+        return [self.learn() for _ in range(self.updates_per_step)]
+
     def _transitions_to_store(self, t):
-        if self.n_step == 1:
-            return [(t.state, t.action, t.reward, t.next_state, t.done)]
         self._pending.append((np.array(t.state, copy=True), t.action, t.reward))
         stored = []
         if t.done:
