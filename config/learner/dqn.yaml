@@ -22,6 +22,12 @@ dqn:
   target_sync_every: 500         # updates
   double_dqn: true
   loss: huber
+  # 3-step returns: a contact's penalty reaches the state 1.5 s before it in one update, where
+  # a turn can still miss the man beside the black target. On study seeds 100-109 training
+  # success rose from 49.8 % to 62.9 % (>= 50 % in 8 of 10 seeds against 6), MA20 >= 7 by
+  # episode 60 in 10 of 10 (8) and greedy >= 95 % in 10 of 10 (9):
+  # docs/results/obstacle_study/learning_study_table.md.
+  n_step: 3
 validation:
   # Greedy validation rounds after episode 50, every 10 episodes and after the last (10
   # greedy episodes each, the same every round); the run hands on the best round's network

@@ -6,3 +6,7 @@ run:
   name: collision_penalty_2
 reward:
   collision_penalty: 2.0
+# Keeps one-step returns (dqn.n_step: 1), the default when this study ran, so the study
+# reproduces after dqn.yaml took 3-step returns from it.
+dqn:
+  n_step: 1

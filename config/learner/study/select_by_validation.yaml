@@ -10,3 +10,8 @@ validation:
   every: 10
   start: 50
   episodes: 10
+# One-step returns (dqn.n_step: 1), the default of every study that compares with this
+# file (validation, epsilon and obstacle studies), so they reproduce after dqn.yaml took
+# 3-step returns from the obstacle study.
+dqn:
+  n_step: 1
