@@ -8,12 +8,16 @@
 # - collision_penalty_2: a contact costs 2 instead of 1, so hitting him after two targets
 #   returns less than stopping short of him.
 #   scripts/experiments.py config/experiments/obstacle_study.yaml --jobs 2
-#   scripts/study_report.py config/experiments/obstacle_study.yaml
+#   scripts/study_report.py config/experiments/obstacle_study.yaml --against selected
 #   scripts/episode_endings.py config/experiments/obstacle_study.yaml
 # Rule, fixed before the runs (the epsilon study's): a change is a candidate default only if
 # it has more seeds at >= 50 % training success than `selected`, no fewer seeds with MA20 >= 7
 # by episode 60 and no fewer at >= 95 % greedy success. Seeds 0-4 are the report seeds
 # (reproduce.yaml) and are never used here.
+# Outcome: sonar and 3-step returns both pass; 3-step returns is at least as good on each of
+# the rule's counts and better on two (MA20 10 of 10 against 8; mean training success 62.9 %
+# against 53.7 %), so dqn.yaml took it. The other groups' configs keep one-step returns
+# (dqn.n_step: 1), the default when they ran, so this spec reproduces.
 description: seeing obstacles (sonar) or paying more for hitting them, study seeds 100-109
 runs_root: runs/validation_study
 results: docs/results/obstacle_study
