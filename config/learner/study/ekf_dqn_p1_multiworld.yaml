@@ -7,6 +7,9 @@ extends: ../ekf_dqn_p1.yaml
 # says little about held-out rooms.
 validation:
   every: 0
+# One-step returns, too: 3-step returns (dqn.yaml) came after these runs.
+dqn:
+  n_step: 1
 run:
   name: ekf_dqn_p1_multiworld
   training_worlds:

@@ -5,3 +5,7 @@ run:
   name: final_network
 validation:
   every: 0
+# One-step returns (dqn.n_step: 1), the default when its study ran, so the study
+# reproduces after dqn.yaml took 3-step returns from the obstacle study.
+dqn:
+  n_step: 1
