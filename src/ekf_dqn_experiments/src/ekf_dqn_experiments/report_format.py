@@ -50,9 +50,14 @@ def fmt_p(p):
 
 
 def markdown_table(header, rows):
-    lines = ['| ' + ' | '.join(header) + ' |', '|' + '---|' * len(header)]
-    lines += ['| ' + ' | '.join(str(c) for c in row) + ' |' for row in rows]
+    lines = ['| ' + ' | '.join(_cell(c) for c in header) + ' |', '|' + '---|' * len(header)]
+    lines += ['| ' + ' | '.join(_cell(c) for c in row) + ' |' for row in rows]
     return '\n'.join(lines)
+
+
+def _cell(value):
+    # A label such as "EKF-DQN s_{k|k}" would otherwise end its cell at the '|'.
+    return str(value).replace('|', '\\|')
 
 
 def group_label(name, results):
