@@ -38,3 +38,11 @@ groups:
   - {name: n_step_3, label: "3-step returns", algo: study/n_step_3, task: default,
      seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
      change: "3-step returns (dqn.n_step: 3) instead of one-step"}
+  # Added after the four groups above had finished and 3-step returns had become the default:
+  # the sonar on top of them, one change on the new default (n_step_3). Rule, fixed before
+  # its runs: the one above with n_step_3 in place of `selected` (more seeds at >= 50 %
+  # training success than n_step_3's 8, no fewer with MA20 >= 7 by episode 60 (10) or at
+  # >= 95 % greedy success (10)).
+  - {name: n_step_3_sonar, label: "3-step returns + sonar", algo: study/n_step_3_sonar,
+     task: default, seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
+     change: "n_step_3 + the sonar ring's 16 ranges in the state"}
