@@ -120,3 +120,49 @@ def test_with_n_step_returns_every_update_is_made_ahead_and_changes_nothing():
         assert torch.equal(value, ahead.online.state_dict()[name]), name
     assert [plain.replay.transition(i)[2] for i in range(24)] == \
         [ahead.replay.transition(i)[2] for i in range(24)]
+
+
+def strip_n_step(path):
+    payload = torch.load(path, map_location='cpu')
+    payload['config']['dqn'].pop('n_step')
+    payload['agent'].pop('n_step_pending')
+    torch.save(payload, path)
+
+
+def test_a_checkpoint_from_before_n_step_resumes_as_one_step_and_not_as_three(tmp_path):
+    import os
+    straight, _ = train(tmp_path, 'straight', make_config('dqn'))
+    old, _ = train(tmp_path, 'old', make_config('dqn', episodes=4))
+    for name in os.listdir(old.run.checkpoint_dir):
+        strip_n_step(os.path.join(old.run.checkpoint_dir, name))
+    with pytest.raises(ConfigError, match='differs from the checkpoint'):
+        train(tmp_path, 'old', n_step_config(), resume=True)
+    resumed, result = train(tmp_path, 'old', make_config('dqn'), resume=True)
+    assert result.completed
+    assert deterministic_rows(resumed.run.episodes.path) == \
+        deterministic_rows(straight.run.episodes.path)
+
+
+def test_the_steps_pending_mid_episode_survive_a_state_dict_round_trip():
+    import copy
+
+    def agent():
+        return DQNAgent(2, 3, ExponentialSchedule(), seed=0, gamma=0.9, n_step=3,
+                        learning_starts=100)
+    rewards = [np.float32(0.1), np.float32(-1.0), np.float32(0.37), np.float32(2.0)]
+    steps = episode(rewards)
+    straight, first = agent(), agent()
+    for t in steps[:2]:
+        straight.observe(t)
+        first.observe(t)
+    saved = copy.deepcopy(first.state_dict())
+    assert len(saved['n_step_pending']) == 2
+    resumed = agent()
+    resumed.load_state_dict(saved)
+    for t in steps[2:]:
+        straight.observe(t)
+        resumed.observe(t)
+    assert len(stored(straight)) == len(stored(resumed)) == 4
+    for a, b in zip(stored(straight), stored(resumed)):
+        assert repr(a[1:3]) == repr(b[1:3]) and a[4] == b[4]
+        assert np.array_equal(a[0], b[0]) and np.array_equal(a[3], b[3])

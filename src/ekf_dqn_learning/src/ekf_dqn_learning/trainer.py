@@ -38,6 +38,9 @@ _RESUMABLE_KEYS = ('episodes', 'checkpoint_every', 'keep_checkpoint_every', 'eva
 # learns: a checkpoint without one takes the current config's (an older run resumed today
 # validates from then on), so it still resumes and evaluates.
 _SECTIONS_ADDED_LATER = ('validation',)
+# Keys added to a section later, with the value every run before them had: a checkpoint
+# without one was made with that value (dqn.n_step: one-step returns).
+_KEYS_ADDED_LATER = {('dqn', 'n_step'): 1}
 
 
 class _StopRequested(Exception):
@@ -260,6 +263,9 @@ class Trainer:
         stored = copy.deepcopy(stored)
         for section in _SECTIONS_ADDED_LATER:
             stored.setdefault(section, current[section])
+        for (section, key), value in _KEYS_ADDED_LATER.items():
+            if isinstance(stored.get(section), dict):
+                stored[section].setdefault(key, value)
         for key in _RESUMABLE_KEYS:
             current['run'].pop(key, None)
             stored['run'].pop(key, None)
