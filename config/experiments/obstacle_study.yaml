@@ -15,8 +15,8 @@
 # by episode 60 and no fewer at >= 95 % greedy success. Seeds 0-4 are the report seeds
 # (reproduce.yaml) and are never used here.
 # Outcome: sonar and 3-step returns both pass; 3-step returns is at least as good on each of
-# the rule's counts and better on two (MA20 10 of 10 against 8; mean training success 62.9 %
-# against 53.7 %), so dqn.yaml took it. The other groups' configs keep one-step returns
+# the rule's counts, better on one (MA20 by 60: 10 of 10 against 8) and in mean training
+# success (62.9 % against 53.7 %), so dqn.yaml took it. The other groups' configs keep one-step returns
 # (dqn.n_step: 1), the default when they ran, so this spec reproduces.
 description: seeing obstacles (sonar) or paying more for hitting them, study seeds 100-109
 runs_root: runs/validation_study

@@ -13,6 +13,10 @@ features:
   heading: true                  # sin, cos of yaw
   target_one_hot: true           # which target is next
   target_relative: true          # bearing (sin, cos) and distance of that target
+  # The sonar ring's 16 ranges: with 3-step returns it lifted every study seed to >= 50 %
+  # training success (10 of 10 against 8; 71.8 % mean against 62.9 %), the man beside the
+  # black target no longer ends the low seeds' episodes (obstacle study, n_step_3_sonar).
+  sonar: true
 learning:
   gamma: 0.99                    # the paper's range is [0.95, 0.99]
 epsilon:

@@ -10,3 +10,6 @@ reward:
 # reproduces after dqn.yaml took 3-step returns from it.
 dqn:
   n_step: 1
+# Without the sonar in the state (features.sonar: false), the default when its study ran.
+features:
+  sonar: false

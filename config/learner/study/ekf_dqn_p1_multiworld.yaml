@@ -33,3 +33,6 @@ run:
     - generated/room_118
     - generated/room_119
     - generated/room_120
+# Without the sonar in the state (features.sonar: false), the default when its study ran.
+features:
+  sonar: false

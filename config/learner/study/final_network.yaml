@@ -9,3 +9,6 @@ validation:
 # reproduces after dqn.yaml took 3-step returns from the obstacle study.
 dqn:
   n_step: 1
+# Without the sonar in the state (features.sonar: false), the default when its study ran.
+features:
+  sonar: false

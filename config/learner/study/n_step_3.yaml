@@ -6,3 +6,6 @@ run:
   name: n_step_3
 dqn:
   n_step: 3
+# Without the sonar in the state (features.sonar: false), the default when its study ran.
+features:
+  sonar: false
