@@ -36,7 +36,7 @@ GROUND_TRUTH = ('/ground_truth/odom', '/ground_truth/people')
 # node only the manifest.
 INPUTS = {
     '/learner': {'/clock', '/mission/status', '/gps/fix', '/imu/data', '/wheel_odom',
-                 '/initialpose', '/ekf/prediction', '/safety/status'},
+                 '/initialpose', '/ekf/prediction', '/sonar', '/safety/status'},
     '/ekf': {'/clock', '/mission/status', '/gps/fix', '/imu/data', '/wheel_odom',
              '/initialpose', '/cmd_vel', '/tf', '/tf_static'},
     '/safety': {'/clock', '/mission/status', '/camera/rgb/image_raw', '/camera/depth/image_raw',
