@@ -46,3 +46,7 @@ groups:
   - {name: n_step_3_sonar, label: "3-step returns + sonar", algo: study/n_step_3_sonar,
      task: default, seeds: [100, 101, 102, 103, 104, 105, 106, 107, 108, 109],
      change: "n_step_3 + the sonar ring's 16 ranges in the state"}
+  # Outcome: 10 of 10 seeds at >= 50 % training success (66.7-76.7 %), MA20 by 60 and greedy
+  # >= 95 % in 10 of 10: it passes, and dqn.yaml took the sonar too.
+  #   scripts/study_report.py config/experiments/obstacle_study.yaml --against n_step_3 \
+  #     --out docs/results/obstacle_study/against_n_step_3.md
