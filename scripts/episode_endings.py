@@ -17,6 +17,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
 from ekf_dqn_experiments.episode_endings import endings_markdown  # noqa: E402
+from ekf_dqn_experiments.report_format import write_spec_markdown  # noqa: E402
 from ekf_dqn_experiments.run_results import finished_run_count  # noqa: E402
 from ekf_dqn_experiments.sweep import load_spec  # noqa: E402
 from ekf_dqn_learning.errors import ConfigError  # noqa: E402
@@ -42,14 +43,8 @@ def main(argv=None):
         print('episode_endings: no finished run under %s' % spec.runs_root, file=sys.stderr)
         return 1
     out = args.out or os.path.join(spec.results, 'episode_endings.md')
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    title = '# How training episodes end: %s\n\n' % os.path.basename(spec.path)
-    if spec.description:
-        title += spec.description + '\n\n'
-    tmp = out + '.tmp'
-    with open(tmp, 'w') as stream:
-        stream.write(title + endings_markdown(spec, args.first))
-    os.replace(tmp, out)
+    write_spec_markdown(out, 'How training episodes end', spec,
+                        endings_markdown(spec, args.first))
     print('wrote %s' % out)
     return 0
 

@@ -20,6 +20,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
+from ekf_dqn_experiments.report_format import write_spec_markdown  # noqa: E402
 from ekf_dqn_experiments.run_results import finished_run_count  # noqa: E402
 from ekf_dqn_experiments.study_against import against_markdown  # noqa: E402
 from ekf_dqn_experiments.study_table import study_markdown  # noqa: E402
@@ -61,16 +62,10 @@ def main(argv=None):
         print('study_report: no finished run under %s' % spec.runs_root, file=sys.stderr)
         return 1
     out = args.out or os.path.join(spec.results, 'learning_study_table.md')
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    title = '# Learning study: %s\n\n' % os.path.basename(spec.path)
-    if spec.description:
-        title += spec.description + '\n\n'
-    tmp = out + '.tmp'
-    with open(tmp, 'w') as stream:
-        stream.write(title + study_markdown(spec, last=args.last))
-        if args.against:
-            stream.write('\n' + against_markdown(spec, args.against))
-    os.replace(tmp, out)
+    body = study_markdown(spec, last=args.last)
+    if args.against:
+        body += '\n' + against_markdown(spec, args.against)
+    write_spec_markdown(out, 'Learning study', spec, body)
     print('wrote %s' % out)
     return 0
 

@@ -10,7 +10,7 @@ from ekf_dqn_learning.config import resolve
 from ekf_dqn_learning.errors import ConfigError
 from ekf_dqn_learning.run_io import deterministic_rows
 from ekf_dqn_learning.schedules import ExponentialSchedule
-from test_trainer import InterruptingWorld, make_config, train
+from test_trainer import InterruptingWorld, make_config, rewrite_checkpoints, train
 
 
 def state(i):
@@ -122,19 +122,15 @@ def test_with_n_step_returns_every_update_is_made_ahead_and_changes_nothing():
         [ahead.replay.transition(i)[2] for i in range(24)]
 
 
-def strip_n_step(path):
-    payload = torch.load(path, map_location='cpu')
+def strip_n_step(payload):
     payload['config']['dqn'].pop('n_step')
     payload['agent'].pop('n_step_pending')
-    torch.save(payload, path)
 
 
 def test_a_checkpoint_from_before_n_step_resumes_as_one_step_and_not_as_three(tmp_path):
-    import os
     straight, _ = train(tmp_path, 'straight', make_config('dqn'))
     old, _ = train(tmp_path, 'old', make_config('dqn', episodes=4))
-    for name in os.listdir(old.run.checkpoint_dir):
-        strip_n_step(os.path.join(old.run.checkpoint_dir, name))
+    rewrite_checkpoints(old, strip_n_step)
     with pytest.raises(ConfigError, match='differs from the checkpoint'):
         train(tmp_path, 'old', n_step_config(), resume=True)
     resumed, result = train(tmp_path, 'old', make_config('dqn'), resume=True)

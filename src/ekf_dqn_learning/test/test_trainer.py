@@ -55,6 +55,16 @@ class InterruptingWorld(PointRobotWorld):
         return super().advance(action)
 
 
+def rewrite_checkpoints(trainer, edit):
+    """edit(payload) on every checkpoint of `trainer`'s run, saved back in place: a run
+    written by older code, whose checkpoints lack what was added since."""
+    for name in os.listdir(trainer.run.checkpoint_dir):
+        path = os.path.join(trainer.run.checkpoint_dir, name)
+        payload = torch.load(path, map_location='cpu')
+        edit(payload)
+        torch.save(payload, path)
+
+
 def train(tmp_path, name, config, env=None, resume=False, handle_signals=False):
     trainer = Trainer(config, env or PointRobotWorld(), runs_root=str(tmp_path), run_name=name,
                       handle_signals=handle_signals)

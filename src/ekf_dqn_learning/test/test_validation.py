@@ -11,7 +11,7 @@ from ekf_dqn_learning.trainer import EVAL_SEED_STREAM, TRAIN_SEED_STREAM, Traine
 from ekf_dqn_learning.validation import (ValidationRound, ValidationSchedule, selected_round,
                                          validation_seed)
 from synthetic_env import PointRobotWorld
-from test_trainer import ALGORITHMS, make_config, train
+from test_trainer import ALGORITHMS, make_config, rewrite_checkpoints, train
 
 VALIDATION = {'every': 2, 'start': 1, 'episodes': 2}
 
@@ -163,19 +163,15 @@ def test_a_round_puts_back_the_global_random_streams_too(tmp_path, monkeypatch):
     assert after[1] == before[1]
 
 
-def strip_validation(path):
-    import torch
-    payload = torch.load(path, map_location='cpu')
+def strip_validation(payload):
     payload['config'].pop('validation')
     payload.pop('validation')
-    torch.save(payload, path)
 
 
 def test_a_checkpoint_from_before_validation_resumes_and_evaluates(tmp_path):
     straight, _ = train(tmp_path, 'straight', make_config('dqn'))
     old, _ = train(tmp_path, 'old', make_config('dqn', episodes=4))
-    for name in os.listdir(old.run.checkpoint_dir):
-        strip_validation(os.path.join(old.run.checkpoint_dir, name))
+    rewrite_checkpoints(old, strip_validation)
     evaluator = Trainer(make_config('dqn', episodes=4), PointRobotWorld(),
                         runs_root=str(tmp_path), run_name='old', handle_signals=False)
     assert len(evaluator.evaluate()) == 2

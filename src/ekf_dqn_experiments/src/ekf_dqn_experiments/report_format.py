@@ -1,8 +1,10 @@
 """Markdown pieces shared by the sweep reports (table2, comparison, study_table,
 reproduce_page): numbers as table cells (DASH for a missing one), intervals, p-values, a
-markdown table, a group's label, and the lines that name the runs left out."""
+markdown table, a group's label, the lines that name the runs left out, and a spec's report
+file written whole."""
 
 import math
+import os
 
 import numpy as np
 
@@ -84,3 +86,16 @@ def missing_group_lines(results_by_name):
         else:
             lines += missing_lines(name, [m.to_dict() for m in results.missing])
     return lines
+
+
+def write_spec_markdown(out, heading, spec, body):
+    """`# heading: <spec file>`, the spec's description, then `body`, written to a temporary
+    file and renamed over `out`, so a report is never left half written."""
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    title = '# %s: %s\n\n' % (heading, os.path.basename(spec.path))
+    if spec.description:
+        title += spec.description + '\n\n'
+    tmp = out + '.tmp'
+    with open(tmp, 'w') as stream:
+        stream.write(title + body)
+    os.replace(tmp, out)
