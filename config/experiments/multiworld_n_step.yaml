@@ -1,0 +1,28 @@
+# Do 3-step returns raise the validated sixty-room policy's greedy success on the held-out
+# rooms 1-10? One change (dqn.n_step: 3) on multiworld_validation.yaml's validated group,
+# the same six seeds, so the test is paired by seed. Run with OPENBLAS_NUM_THREADS=2, as
+# that group was, so its runs here are the same runs (shared runs_root):
+#   OPENBLAS_NUM_THREADS=2 scripts/experiments.py config/experiments/multiworld_n_step.yaml --jobs 2
+#   OPENBLAS_NUM_THREADS=2 scripts/cross_world_eval.py config/experiments/multiworld_n_step.yaml \
+#     --jobs 2 --eval-worlds generated/room_1,...,generated/room_10 \
+#     --compare 'multi_450_egocentric_60_validated,multi_450_egocentric_60_validated_n3'
+# Rule, fixed before the runs: issue 16's multi-world goal (greedy >= 80 % on held-out
+# worlds) counts as met by a group if its mean over the six seeds is >= 80 % and at least
+# five of the six seeds reach 80 %; settled if the lower end of the mean's 95 % t interval
+# is >= 80 % too. 3-step returns replace one-step in the multi-world recipe if their mean is
+# higher and their count of seeds at >= 80 % no lower.
+description: the validated sixty-room policy with one-step and with 3-step returns
+runs_root: runs/multiworld_validation
+results: docs/results/multiworld_n_step
+eval_episodes: 20
+groups:
+  - {name: multi_450_egocentric_60_validated_n3,
+     label: "60 worlds, 450 episodes, sonar, egocentric, validated, 3-step returns",
+     algo: study/ekf_dqn_p1_multiworld_egocentric_60_validated_n3, task: default,
+     seeds: [0, 100, 101, 102, 103, 104],
+     episodes: 450, change: "multi_450_egocentric_60_validated + dqn.n_step: 3"}
+  - {name: multi_450_egocentric_60_validated,
+     label: "60 worlds, 450 episodes, sonar, egocentric, validated on rooms 192-201",
+     algo: study/ekf_dqn_p1_multiworld_egocentric_60_validated, task: default,
+     seeds: [0, 100, 101, 102, 103, 104],
+     episodes: 450, change: "multi_450_egocentric_60 + validation on rooms 192-201"}
