@@ -11,7 +11,13 @@
 # five of the six seeds reach 80 %; settled if the lower end of the mean's 95 % t interval
 # is >= 80 % too. 3-step returns replace one-step in the multi-world recipe if their mean is
 # higher and their count of seeds at >= 80 % no lower.
-description: the validated sixty-room policy with one-step and with 3-step returns
+# A third group, added while the first two trained and before any of their held-out
+# evaluations: epsilon x0.99 per episode, the track's schedule stretched to 450 episodes, one
+# change on the one-step group, under the same rule (replaces x0.97 for the multi-world
+# recipe if its mean is higher and its count of seeds at >= 80 % no lower).
+#   OPENBLAS_NUM_THREADS=2 scripts/cross_world_eval.py ... --compare \
+#     'multi_450_egocentric_60_validated,multi_450_egocentric_60_validated_n3;multi_450_egocentric_60_validated,multi_450_egocentric_60_validated_eps099'
+description: the validated sixty-room policy with one-step and with 3-step returns, and with epsilon x0.99
 runs_root: runs/multiworld_validation
 results: docs/results/multiworld_n_step
 eval_episodes: 20
@@ -26,3 +32,8 @@ groups:
      algo: study/ekf_dqn_p1_multiworld_egocentric_60_validated, task: default,
      seeds: [0, 100, 101, 102, 103, 104],
      episodes: 450, change: "multi_450_egocentric_60 + validation on rooms 192-201"}
+  - {name: multi_450_egocentric_60_validated_eps099,
+     label: "60 worlds, 450 episodes, sonar, egocentric, validated, epsilon x0.99",
+     algo: study/ekf_dqn_p1_multiworld_egocentric_60_validated_eps099, task: default,
+     seeds: [0, 100, 101, 102, 103, 104],
+     episodes: 450, change: "multi_450_egocentric_60_validated + epsilon decay 0.99"}
