@@ -17,6 +17,10 @@
 # recipe if its mean is higher and its count of seeds at >= 80 % no lower).
 #   OPENBLAS_NUM_THREADS=2 scripts/cross_world_eval.py ... --compare \
 #     'multi_450_egocentric_60_validated,multi_450_egocentric_60_validated_n3;multi_450_egocentric_60_validated,multi_450_egocentric_60_validated_eps099'
+# Outcome (docs/results/multiworld_n_step/cross_world.md): 3-step returns fail (63.9 % on
+# the held-out rooms against 80.7 %, -16.8 points); epsilon x0.99 passes and meets the goal
+# (86.0 +- 5.6 %, five of six seeds >= 80 %, the interval's lower end 80.4 %), so the
+# multi-world recipe takes it; report seeds: multiworld_report.yaml.
 description: the validated sixty-room policy with one-step and with 3-step returns, and with epsilon x0.99
 runs_root: runs/multiworld_validation
 results: docs/results/multiworld_n_step
