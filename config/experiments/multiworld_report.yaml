@@ -8,6 +8,9 @@
 # Rule, fixed before the runs of seeds 1-4: the goal is met on the report seeds if the mean
 # over the five seeds is >= 80 % and at least four of the five reach 80 % (at most one seed
 # below, as multiworld_n_step.yaml's rule allows one of six).
+# Outcome (docs/results/multiworld_report/cross_world.md): 81.2 +- 16.6 % on the held-out
+# rooms (76.5, 87.5, 62, 98, 82 %), three of five seeds at 80 %: the mean meets the goal,
+# the seed count does not.
 description: the multi-world recipe (sixty rooms, egocentric, validated, epsilon x0.99) on the report seeds
 runs_root: runs/multiworld_validation
 results: docs/results/multiworld_report
