@@ -1,6 +1,8 @@
 """n-step returns (dqn.n_step): what the replay stores, how it bootstraps, and that a run
 with them is still a function of its seed, straight or interrupted and resumed."""
 
+import copy
+
 import numpy as np
 import pytest
 import torch
@@ -140,8 +142,6 @@ def test_a_checkpoint_from_before_n_step_resumes_as_one_step_and_not_as_three(tm
 
 
 def test_the_steps_pending_mid_episode_survive_a_state_dict_round_trip():
-    import copy
-
     def agent():
         return DQNAgent(2, 3, ExponentialSchedule(), seed=0, gamma=0.9, n_step=3,
                         learning_starts=100)
