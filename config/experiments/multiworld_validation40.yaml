@@ -14,6 +14,10 @@
 # 40 validation episodes replace 20 in the multi-world recipe if their mean is higher and
 # their count of seeds at >= 80 % no lower. Only then does the recipe go to the report seeds
 # 0-4 again (multiworld_report.yaml's rule: mean >= 80 % and at least four of five >= 80 %).
+# Outcome (docs/results/multiworld_validation40/cross_world.md): 83.3 +- 8.2 % on the held-out
+# rooms (76.5, 71.5, 85, 92.5, 86, 88.5 %), four of six seeds >= 80 %, against 86.0 +- 5.6 %
+# and five of six with 20 episodes: -2.7 points (paired p = 0.31). The change is not taken and
+# does not go to the report seeds. Training is the same episode for episode in 6 of 6 seeds.
 description: the multi-world recipe (epsilon x0.99) with 20 and with 40 episodes per validation round
 runs_root: runs/multiworld_validation
 results: docs/results/multiworld_validation40
