@@ -20,7 +20,7 @@
 # held-out rooms (92, 85.5, 85, 72, 86, 92.5 %), five of six seeds >= 80 %, against 86.0 +- 5.6 %
 # (-0.5 points, paired p = 0.92) and 83.3 % with 40 episodes on ten rooms: it meets the goal
 # on these seeds but its mean is not higher, so it is not taken and does not go to the
-# report seeds (multiworld_report_rooms20.yaml was not run). Which seeds gain moves: seed 0
+# report seeds. Which seeds gain moves: seed 0
 # 76.5 -> 92 %, seed 102 92.5 -> 72 %.
 description: the multi-world recipe (epsilon x0.99) validated on ten rooms (20 and 40 episodes) and on twenty (40)
 runs_root: runs/multiworld_validation
