@@ -14,6 +14,11 @@
 # replay replaces 6,000 in the multi-world recipe if its mean is higher than the recipe's
 # (86.0 %) and its count of seeds at >= 80 % no lower (five). Only then does it go to the
 # report seeds 0-4 (multiworld_report.yaml's rule: mean >= 80 % and four of five >= 80 %).
+# Outcome (docs/results/multiworld_replay/cross_world.md): 85.5 +- 13.5 % on the held-out
+# rooms (62, 99, 81, 88, 92, 91 %), five of six seeds >= 80 %, against 86.0 +- 5.6 % (-0.5
+# points, paired p = 0.91): it meets the goal on these seeds but its mean is not higher, so it
+# is not taken and does not go to the report seeds. Training success rises to 52-57 % from
+# 43-50 %.
 description: the multi-world recipe (epsilon x0.99) with a replay of 6,000 and of 24,000 transitions
 runs_root: runs/multiworld_validation
 results: docs/results/multiworld_replay
