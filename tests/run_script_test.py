@@ -165,24 +165,29 @@ def test_a_normal_end_reads_as_one_and_a_hard_kill_loses_no_episode(env):
     assert 'REQUIRED process' not in out and '[learner-' in out and 'finished' in out
     assert len(rows(env, 'one')) == 1
     # SIGKILL of the learner after 2 episodes: make run fails, the report counts them, and
-    # the same make run resumes with every finished episode kept.
-    proc = start(env, ALGO='dqn', RUN='killed', EPISODES='6')
+    # the same make run resumes with every finished episode kept. Early DQN episodes last
+    # 20-90 ticks, so the run is long enough that a test process starved by the other tests
+    # running beside it still finds it alive (with 6 episodes it once did not).
+    episodes = 20
+    proc = start(env, ALGO='dqn', RUN='killed', EPISODES=str(episodes))
     deadline = time.monotonic() + TIMEOUT
     while len(rows(env, 'killed')) < 2 and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.05)
     learner = descendant(proc.pid, '__name:=learner')
-    assert learner is not None and proc.poll() is None, 'the run ended before the kill'
+    assert proc.poll() is None, 'the run ended before the kill'
+    assert learner is not None, 'no learner process below run.sh'
     os.kill(learner, signal.SIGKILL)
     code, out = finish(proc)
     kept = rows(env, 'killed')
     assert code == 1 and len(kept) >= 2, out[-3000:]
     assert 'before its first episode' not in out
     assert '%d finished episodes' % len(kept) in out, out[-3000:]
-    code, out = run(env, ALGO='dqn', RUN='killed', EPISODES='6')
+    assert len(kept) < episodes, 'the kill came after the last episode'
+    code, out = run(env, ALGO='dqn', RUN='killed', EPISODES=str(episodes))
     assert code == 0, out[-3000:]
     assert 'resuming the unfinished run' in out
     final = rows(env, 'killed')
-    assert [int(r['episode']) for r in final] == list(range(6))
+    assert [int(r['episode']) for r in final] == list(range(episodes))
     wall = ('wall_s', 'steps_per_s')
     assert [{k: v for k, v in r.items() if k not in wall} for r in final[:len(kept)]] == \
         [{k: v for k, v in r.items() if k not in wall} for r in kept]
