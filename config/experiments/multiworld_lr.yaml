@@ -15,6 +15,9 @@
 # rate joins the multi-world recipe if its mean is higher than the recipe's (86.0 %) and its
 # count of seeds at >= 80 % no lower (five). Only then does it go to the report seeds 0-4
 # (multiworld_report.yaml's rule: mean >= 80 % and four of five >= 80 %).
+# Outcome (docs/results/multiworld_lr/cross_world.md): 81.2 +- 13.4 % on the held-out rooms
+# (97, 89, 81.5, 66, 66, 88 %), four of six seeds >= 80 %, -4.8 points (paired p = 0.53):
+# not taken, not run on the report seeds.
 description: the multi-world recipe (epsilon x0.99) with learning rate 0.001 and 0.0005
 runs_root: runs/multiworld_validation
 results: docs/results/multiworld_lr
