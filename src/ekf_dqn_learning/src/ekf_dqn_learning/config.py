@@ -124,6 +124,10 @@ DEFAULTS = {
         'grad_clip_norm': 0.0,
         # Steps summed into each stored return before bootstrapping (1: one-step DQN).
         'n_step': 1,
+        # Per-update decay of an exponential moving average of the online network's weights;
+        # > 0: that average is the greedy policy (validation rounds, selected.pt, policy files,
+        # evaluation) while training still explores with the online network. 0: off.
+        'policy_average_decay': 0.0,
     },
     # Greedy validation rounds during training; the best round's network is the run's policy
     # (checkpoints/selected.pt, what evaluation and every consumer of a run drive). See
@@ -171,7 +175,7 @@ _NON_NEGATIVE = (
     'validation.every', 'validation.start',
 )
 _UNIT_INTERVAL = ('learning.gamma', 'epsilon.start', 'epsilon.minimum', 'epsilon.decay',
-                  'qlearning.alpha')
+                  'qlearning.alpha', 'dqn.policy_average_decay')
 
 
 def default_config():
@@ -333,6 +337,9 @@ def validate(config, source):
     if any(width <= 0 for width in config['dqn']['hidden_layers']):
         raise ConfigError(source, 'layer widths must be > 0', key='dqn.hidden_layers')
     _validate_replay(config, source)
+    if config['dqn']['policy_average_decay'] == 1.0:
+        # A decay of 1 never moves the average: the policy would be the untrained network.
+        raise ConfigError(source, 'must be < 1 (0: off)', key='dqn.policy_average_decay')
     if config['dqn']['double_dqn'] and not config['dqn']['target_network']:
         # Double DQN picks with the online network and evaluates with the target one;
         # without a target network it silently degenerates to plain DQN.

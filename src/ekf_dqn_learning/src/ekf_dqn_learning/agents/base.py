@@ -41,7 +41,7 @@ class Agent(abc.ABC):
 
     def act(self, state, greedy=False):
         """(action index, q values of `state`); explores with probability epsilon unless greedy."""
-        q_values = self.q_values(state)
+        q_values = self.greedy_q_values(state) if greedy else self.q_values(state)
         # Greedy evaluation draws nothing, so it never shifts the training RNG stream.
         if not greedy and self.rng.random() < self.epsilon:
             return int(self.rng.integers(self.num_actions)), q_values
@@ -53,6 +53,10 @@ class Agent(abc.ABC):
     @abc.abstractmethod
     def q_values(self, state):
         """Q(state, .) as a float numpy array of length num_actions."""
+
+    def greedy_q_values(self, state):
+        """Q(state, .) of the greedy policy, when that is not the network that explores."""
+        return self.q_values(state)
 
     @abc.abstractmethod
     def observe(self, transition):

@@ -3,7 +3,8 @@
 Paper (Table 1, Section 6): MLP input-200-200-actions, Adam 1e-3, batch 64, replay 6000,
 MSE on r + gamma max_a Q(s', a), no target network. Options: target network with a sync
 period, Double DQN, Huber loss, gradient-norm clipping, several updates per step, updates
-at the end of each episode instead (Algorithm 1's placement), learning starts, n-step returns.
+at the end of each episode instead (Algorithm 1's placement), learning starts, n-step returns,
+and a greedy policy that is a moving average of the online network's weights.
 EKF-DQN(p) is this class fed with EKF-predicted states (see features.py).
 """
 
@@ -27,7 +28,7 @@ class DQNAgent(Agent):
                  replay_capacity=6000, sample_with_replacement=False, learning_starts=64,
                  update_schedule='per_step', updates_per_step=1, updates_per_episode=50,
                  target_network=False, target_sync_every=500, double_dqn=False, loss='mse',
-                 huber_delta=1.0, grad_clip_norm=0.0, n_step=1):
+                 huber_delta=1.0, grad_clip_norm=0.0, n_step=1, policy_average_decay=0.0):
         super().__init__(num_actions, epsilon_schedule, seed)
         # One thread: the networks are tiny, so thread start-up costs more than it saves,
         # and it keeps the two shared cores free for the simulator.
@@ -66,6 +67,18 @@ class DQNAgent(Agent):
             self.target.load_state_dict(self.online.state_dict())
             self.target.requires_grad_(False)
         self._flat_params = flatten_parameters(self.online)
+        # The greedy policy can be an exponential moving average of the online weights (one
+        # lerp of the flat buffers per update): it only acts greedily, so training explores
+        # and learns exactly as without it, and the policy handed on averages over the last
+        # ~1 / (1 - decay) updates instead of being one sample of a network that still moves.
+        self.policy_average_decay = float(policy_average_decay)
+        self.average = None
+        if self.policy_average_decay > 0.0:
+            # Its initial weights are overwritten: drawing them must not move torch's stream.
+            with torch.random.fork_rng(devices=[]):
+                self.average = QNetwork(self.state_dim, self.num_actions, hidden_layers)
+            self.average.load_state_dict(self.online.state_dict())
+            self._average_flat = flatten_parameters(self.average)
         self.optimizer = torch.optim.Adam([self._flat_params], lr=learning_rate)
         self.loss_fn = (nn.SmoothL1Loss(beta=huber_delta) if loss == 'huber'
                         else nn.MSELoss())
@@ -87,7 +100,8 @@ class DQNAgent(Agent):
                    target_network=dcfg['target_network'],
                    target_sync_every=dcfg['target_sync_every'], double_dqn=dcfg['double_dqn'],
                    loss=dcfg['loss'], huber_delta=dcfg['huber_delta'],
-                   grad_clip_norm=dcfg['grad_clip_norm'], n_step=dcfg['n_step'])
+                   grad_clip_norm=dcfg['grad_clip_norm'], n_step=dcfg['n_step'],
+                   policy_average_decay=dcfg['policy_average_decay'])
 
     def _allocate_batch(self):
         # numpy arrays and the tensors viewing them share memory, so filling a batch is a
@@ -107,10 +121,16 @@ class DQNAgent(Agent):
         self._t_act_input = torch.from_numpy(self._np_act_input)
 
     def q_values(self, state):
+        return self._q_values_of(self.online, state)
+
+    def greedy_q_values(self, state):
+        return self._q_values_of(self.online if self.average is None else self.average, state)
+
+    def _q_values_of(self, network, state):
         _flush_denormals()
         self._np_act_input[0] = state
         with torch.no_grad():
-            return self.online(self._t_act_input)[0].numpy().copy()
+            return network(self._t_act_input)[0].numpy().copy()
 
     def learn_ahead(self):
         """Makes now the updates the coming observe() makes, as far as they do not read the
@@ -215,6 +235,9 @@ class DQNAgent(Agent):
         if self.grad_clip_norm > 0.0:
             nn.utils.clip_grad_norm_([self._flat_params], self.grad_clip_norm)
         self.optimizer.step()
+        if self.average is not None:
+            self._average_flat.data.lerp_(self._flat_params.data,
+                                          1.0 - self.policy_average_decay)
         self.updates += 1
         if self.target is not None and self.updates % self.target_sync_every == 0:
             self.target.load_state_dict(self.online.state_dict())
@@ -249,6 +272,7 @@ class DQNAgent(Agent):
             'updates': self.updates,
             'online': self.online.state_dict(),
             'target': self.target.state_dict() if self.target is not None else None,
+            'average': self.average.state_dict() if self.average is not None else None,
             'optimizer': self.optimizer.state_dict(),
             'replay': self.replay.state_dict(),
             'n_step_pending': [(s.copy(), a, r) for s, a, r in self._pending],
@@ -263,6 +287,11 @@ class DQNAgent(Agent):
             raise ValueError('checkpoint and config disagree on dqn.target_network')
         if self.target is not None:
             self.target.load_state_dict(state['target'])
+        if (state.get('average') is None) != (self.average is None):
+            raise ValueError('checkpoint and config disagree on dqn.policy_average_decay '
+                             '(whether the greedy policy is a moving average)')
+        if self.average is not None:
+            self.average.load_state_dict(state['average'])
         self.optimizer.load_state_dict(state['optimizer'])
         self.replay.load_state_dict(state['replay'])
         self._pending = [(np.array(s, copy=True), int(a), float(r))
@@ -270,18 +299,22 @@ class DQNAgent(Agent):
         self._ahead = None
 
     def policy_state_dict(self):
+        # A policy file's 'online' is the network that acts greedily, whichever it is.
+        greedy = self.online if self.average is None else self.average
         return {'algorithm': self.algorithm,
-                'online': {k: v.detach().clone() for k, v in self.online.state_dict().items()}}
+                'online': {k: v.detach().clone() for k, v in greedy.state_dict().items()}}
 
     @classmethod
     def policy_state_from_full(cls, state):
-        return {'algorithm': state.get('algorithm'), 'online': state['online']}
+        average = state.get('average')
+        return {'algorithm': state.get('algorithm'),
+                'online': state['online'] if average is None else average}
 
     def load_policy_state_dict(self, state):
         self._check_algorithm(state)
-        self.online.load_state_dict(state['online'])
-        if self.target is not None:
-            self.target.load_state_dict(state['online'])
+        for network in (self.online, self.target, self.average):
+            if network is not None:
+                network.load_state_dict(state['online'])
 
 
 def _flush_denormals():
