@@ -14,6 +14,9 @@
 # sync joins the multi-world recipe if its mean is higher than the recipe's (86.0 %) and its
 # count of seeds at >= 80 % no lower (five). Only then does it go to the report seeds 0-4
 # (multiworld_report.yaml's rule: mean >= 80 % and four of five >= 80 %).
+# Outcome (docs/results/multiworld_sync2000/cross_world.md): 94.8 +- 4.2 % on the held-out
+# rooms (91.5, 90.5, 98.5, 99.5, 91.5, 97 %), six of six seeds >= 80 %, +8.8 points (paired
+# p = 0.002): taken; on the report seeds in multiworld_report_sync2000.yaml.
 description: the multi-world recipe (epsilon x0.99) with the target network synced every 500 and 2000 updates
 runs_root: runs/multiworld_validation
 results: docs/results/multiworld_sync2000
