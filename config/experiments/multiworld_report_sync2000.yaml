@@ -11,6 +11,9 @@
 # Rule, fixed before the runs of seeds 1-4, as multiworld_report.yaml's: the goal is met on
 # the report seeds if the mean over the five seeds is >= 80 % and at least four of the five
 # reach 80 %.
+# Outcome (docs/results/multiworld_report_sync2000/cross_world.md): 88.2 +- 8.7 % on the
+# held-out rooms (91.5, 90.5, 76, 89.5, 93.5 %), four of five seeds >= 80 %: the goal is met;
+# +7.0 points on the recipe's report runs (81.2 +- 16.6 %, three of five), paired p = 0.19.
 description: the multi-world recipe on the report seeds, target network synced every 500 and 2000 updates
 runs_root: runs/multiworld_validation
 results: docs/results/multiworld_report_sync2000

@@ -2,11 +2,8 @@
 
 import os
 
-import yaml
-
 from ekf_dqn_experiments.episode_endings import count_endings, endings_markdown
-from ekf_dqn_experiments.sweep import load_spec
-from test_run_results import COLUMNS, write_csv, write_run
+from test_run_results import COLUMNS, one_group_spec, write_csv, write_run
 
 
 def row(success=0, collision=0, hit_person=0, timeout=0):
@@ -32,18 +29,12 @@ def write_endings(run_dir, endings):
 
 
 def test_the_table_has_a_row_per_group_with_per_seed_counts(tmp_path):
-    os.makedirs(tmp_path / 'config' / 'learner')
-    (tmp_path / 'config' / 'learner' / 'a.yaml').write_text('algorithm: x\n')
-    os.makedirs(tmp_path / 'config' / 'tasks' / 'default')
-    groups = [{'name': 'a', 'label': 'the default', 'algo': 'a', 'task': 'default',
-               'seeds': [1, 2, 3]}]
-    (tmp_path / 'spec.yaml').write_text(yaml.safe_dump(
-        {'runs_root': 'runs', 'results': 'results', 'groups': groups}))
+    spec = one_group_spec(tmp_path, 'the default', [1, 2, 3])
     for seed, endings in ((1, 'wwsspp'), (2, 'wwssss')):
         run = str(tmp_path / 'runs' / ('a_seed%d' % seed))
         write_run(run, [1.0] * 6, 0)
         write_endings(run, endings)
-    text = endings_markdown(load_spec(str(tmp_path / 'spec.yaml'), str(tmp_path)), first=2)
+    text = endings_markdown(spec, first=2)
     assert '| the default | 4 (4, 4) | 3.0 (2.0, 4.0) | 1.0 (2.0, 0.0) | 0.0 (0.0, 0.0) |' \
         in text
     assert '- a: seed 3 missing (no run folder)' in text

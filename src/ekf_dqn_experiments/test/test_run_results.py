@@ -96,6 +96,19 @@ def write_run(run_dir, returns, successes, status='completed', greedy=None, wall
               rows)
 
 
+def one_group_spec(root, label, seeds):
+    """A spec at root/spec.yaml with one group 'a' (algo a, task default) of `seeds`, its
+    runs under root/runs (a_seed<N>); returns it loaded."""
+    os.makedirs(os.path.join(str(root), 'config', 'learner'))
+    with open(os.path.join(str(root), 'config', 'learner', 'a.yaml'), 'w') as stream:
+        stream.write('algorithm: x\n')
+    os.makedirs(os.path.join(str(root), 'config', 'tasks', 'default'))
+    groups = [{'name': 'a', 'label': label, 'algo': 'a', 'task': 'default', 'seeds': seeds}]
+    with open(os.path.join(str(root), 'spec.yaml'), 'w') as stream:
+        yaml.safe_dump({'runs_root': 'runs', 'results': 'results', 'groups': groups}, stream)
+    return load_spec(os.path.join(str(root), 'spec.yaml'), str(root))
+
+
 def make_sweep(root):
     """Writes a repo-like root (a pathlib.Path): configs, a world, a spec, its run folders.
 
