@@ -15,6 +15,11 @@
 # Rule, fixed before the runs: the average joins the multi-world recipe if its mean over the
 # six seeds is higher than the recipe's (94.8 %) and its count of seeds at >= 80 % no lower
 # (six). Only then does it go to the report seeds 0-4.
+# Outcome (docs/results/multiworld_average/cross_world.md, validation_rounds.md): 92.2 +- 6.6 %
+# on the held-out rooms (82.5, 90, 97.5, 99, 88.5, 95.5 %), six of six seeds >= 80 %, -2.6
+# points (paired p = 0.11): not taken, not run on the report seeds. Training was the recipe's
+# in 6 of 6 seeds; the averaged rounds were steadier (1.5 of 20 between rounds against 2.4)
+# and scored higher on the validation rooms (17.6 against 16.7 from episode 200).
 description: the multi-world recipe (epsilon x0.99, target sync 2000) with the online network and with a moving average of its weights as the greedy policy
 runs_root: runs/multiworld_validation
 results: docs/results/multiworld_average
