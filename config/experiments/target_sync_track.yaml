@@ -9,6 +9,9 @@
 # slower sync is a candidate default only if it meets each bar in no fewer seeds (10) and its
 # mean training success is higher with a paired t-test p < 0.05. Seeds 0-4 are the report
 # seeds and are never used here.
+# Outcome (docs/results/target_sync_track/learning_study_table.md): training success 48.5 %
+# against 71.8 % (-23.3 points, paired p = 0.0002), >= 50 % in 4 of 10 seeds, MA20 >= 7 by
+# episode 60 in 2 of 10, greedy >= 95 % in 10 of 10: not a candidate; the default keeps 500.
 description: the track's default with the target network synced every 500 and 2000 updates, study seeds 100-109
 runs_root: runs/validation_study
 results: docs/results/target_sync_track

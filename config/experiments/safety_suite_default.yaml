@@ -1,0 +1,14 @@
+# The safety scenario suite (safety_suite.yaml) with the track policy of today's default:
+# EKF-DQN(1) with validation rounds, 3-step returns and the sonar in the state, trained on the
+# empty track on the report seeds 0-4. safety_suite.yaml's policies are older than that default
+# (one-step returns, no sonar, final networks); this spec asks whether the node's verdicts hold
+# for the policy users train today. The people-trained policy (about 30 minutes a seed with the
+# safety node in the loop) is not repeated here.
+#   scripts/safety_suite.py config/experiments/safety_suite_default.yaml --jobs 2
+# Results: docs/results/safety_suite_default/safety_suite.{md,json} and a figure per scenario.
+description: the safety scenario suite, safety node off vs on, the track policy of today's default
+runs_root: runs/safety_suite_default
+results: docs/results/safety_suite_default
+scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
+policies:
+  - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [0, 1, 2, 3, 4]}
