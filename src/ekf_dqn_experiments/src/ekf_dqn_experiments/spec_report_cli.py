@@ -16,7 +16,8 @@ from .sweep import load_spec
 def spec_report_main(argv, doc, root, default_file, heading, body, first_default, first_help):
     """Parses argv, writes `heading` + body(spec, first) to --out (default <results>/
     default_file) and returns the exit code. `doc` is the script's docstring, whose first
-    line is the description and whose name prefixes the errors."""
+    line is the description; errors are prefixed with default_file's stem (the script's
+    name)."""
     prog = os.path.splitext(default_file)[0]
     parser = argparse.ArgumentParser(description=doc.splitlines()[0])
     parser.add_argument('spec', help='config/experiments/*.yaml')

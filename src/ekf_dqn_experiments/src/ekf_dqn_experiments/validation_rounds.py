@@ -32,6 +32,8 @@ def round_stability(rounds, first=0):
 
 
 def read_rounds(run_dir):
+    """A run's validation.csv as [(episodes_done, successes, episodes, selected)], [] when
+    it has none."""
     return [(int(r['episodes_done']), int(r['successes']), int(r['episodes']),
              r['selected'] == '1') for r in read_csv_rows(os.path.join(run_dir, VALIDATION_FILE))]
 
@@ -47,7 +49,7 @@ def rounds_markdown(spec, first=200):
             rounds = read_rounds(run.run_dir)
             if rounds:
                 per_seed[str(run.seed)] = round_stability(rounds, first)
-                sizes.add(rounds[0][2])
+                sizes.add(per_seed[str(run.seed)]['episodes'])
         rows.append([group.label or group.name, len(per_seed)]
                     + [mean_and_seeds({s: v[key] for s, v in per_seed.items()}, digits)
                        for key, digits in (('mean_change', 2), ('max_change', 0),

@@ -10,10 +10,11 @@ import os
 import numpy as np
 from scipy import stats as scipy_stats
 
-from ekf_dqn_learning.run_io import VALIDATION_FILE, deterministic_rows
+from ekf_dqn_learning.run_io import deterministic_rows
 
-from .run_results import load_group_results, read_csv_rows
+from .run_results import load_group_results
 from .stats import bootstrap_ci, format_mean_ci
+from .validation_rounds import read_rounds
 
 RELIABLE_GREEDY = 95.0  # % greedy success the goal asks of every seed
 
@@ -27,8 +28,8 @@ def paired_seeds(spec, final_group, selected_group):
         base = final.run_for_seed(run.seed)
         if base is None or base.greedy_success_rate is None or run.greedy_success_rate is None:
             continue
-        rounds = read_csv_rows(os.path.join(run.run_dir, VALIDATION_FILE))
-        chosen = [r for r in rounds if r['selected'] == '1']
+        rounds = read_rounds(run.run_dir)
+        chosen = [done for done, _, _, selected in rounds if selected]
         rows.append({
             'seed': run.seed,
             'training_success': run.success_rate,
@@ -36,9 +37,8 @@ def paired_seeds(spec, final_group, selected_group):
             'same_training': _same_training(base.run_dir, run.run_dir),
             'final_greedy': base.greedy_success_rate,
             'selected_greedy': run.greedy_success_rate,
-            'selected_round': int(chosen[0]['episodes_done']) if chosen else None,
-            'rounds': [(int(r['episodes_done']), int(r['successes']), int(r['episodes']))
-                       for r in rounds],
+            'selected_round': chosen[0] if chosen else None,
+            'rounds': [(done, successes, episodes) for done, successes, episodes, _ in rounds],
         })
     return rows
 

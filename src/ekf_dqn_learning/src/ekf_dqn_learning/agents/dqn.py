@@ -124,7 +124,11 @@ class DQNAgent(Agent):
         return self._q_values_of(self.online, state)
 
     def greedy_q_values(self, state):
-        return self._q_values_of(self.online if self.average is None else self.average, state)
+        return self._q_values_of(self._greedy_network, state)
+
+    @property
+    def _greedy_network(self):
+        return self.online if self.average is None else self.average
 
     def _q_values_of(self, network, state):
         _flush_denormals()
@@ -300,9 +304,9 @@ class DQNAgent(Agent):
 
     def policy_state_dict(self):
         # A policy file's 'online' is the network that acts greedily, whichever it is.
-        greedy = self.online if self.average is None else self.average
         return {'algorithm': self.algorithm,
-                'online': {k: v.detach().clone() for k, v in greedy.state_dict().items()}}
+                'online': {k: v.detach().clone()
+                           for k, v in self._greedy_network.state_dict().items()}}
 
     @classmethod
     def policy_state_from_full(cls, state):
