@@ -5,7 +5,11 @@ with people and robot-caused contacts off -> on, and the change of mission succe
 issue 20's goal (all contacts >= 50 % fewer, robot-caused >= 90 % fewer, success down
 <= 10 points). Writes docs/results/safety_study/study.md.
 
-    scripts/safety_study_report.py [VARIANT ...]     (default: every variant with results)
+    scripts/safety_study_report.py [--study NAME] [VARIANT ...]
+        (default study: safety_study; default variants: every one with results)
+
+A study NAME is a folder config/experiments/NAME/ of suite specs and its results
+docs/results/NAME/VARIANT/; the table goes to docs/results/NAME/study.md.
 """
 import argparse
 import glob
@@ -14,8 +18,6 @@ import os
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-STUDY = os.path.join(ROOT, 'config', 'experiments', 'safety_study')
-RESULTS = os.path.join(ROOT, 'docs', 'results', 'safety_study')
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_learning', 'src'))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_experiments', 'src'))
 
@@ -50,36 +52,45 @@ def variant_rows(name, data):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--study', default='safety_study',
+                        help='folder of config/experiments/ holding the variants')
     parser.add_argument('variants', nargs='*')
     args = parser.parse_args(argv)
+    study = os.path.join(ROOT, 'config', 'experiments', args.study)
+    results = os.path.join(ROOT, 'docs', 'results', args.study)
+    if not os.path.isdir(study):
+        print('safety_study_report: no study folder %s' % study, file=sys.stderr)
+        return 2
     names = args.variants or sorted(
-        os.path.splitext(os.path.basename(p))[0] for p in glob.glob(os.path.join(STUDY, '*.yaml')))
-    lines = ['# The safety node study (study seeds 100-102, policy trained on the empty track)',
-             '', 'Written by `%s`, from each variant\'s ' % ' '.join(
-                 ['scripts/safety_study_report.py'] + list(args.variants)) +
-             '`docs/results/safety_study/VARIANT/safety_suite.json` (`scripts/safety_suite.py '
-             'config/experiments/safety_study/VARIANT.yaml`). Each cell pools 3 seeds x 10 '
-             'episodes. Goals (all contacts >= 50 % fewer, robot-caused >= 90 % fewer, '
-             'success down <= 10 points): y / n in that order.', '']
+        os.path.splitext(os.path.basename(p))[0] for p in glob.glob(os.path.join(study, '*.yaml')))
+    command = ['scripts/safety_study_report.py'] + (
+        ['--study', args.study] if args.study != 'safety_study' else []) + list(args.variants)
+    lines = ['# The safety node study `%s` (policies trained on the empty track)' % args.study,
+             '', 'Written by `%s`, from each variant\'s ' % ' '.join(command) +
+             '`docs/results/%s/VARIANT/safety_suite.json` (`scripts/safety_suite.py '
+             'config/experiments/%s/VARIANT.yaml`). Each cell pools every seed of the policy '
+             'x its scenario\'s episodes. Goals (all contacts >= 50 %% fewer, robot-caused '
+             '>= 90 %% fewer, success down <= 10 points): y / n in that order.'
+             % (args.study, args.study), '']
     summary = []
     lines += ['| variant | scenario | contacts off → on | robot-caused off → on | success off → on '
               '| timeouts on | mean episode on (s) | goals |', '|---|---|---|---|---|---|---|---|']
     for name in names:
-        path = os.path.join(RESULTS, name, 'safety_suite.json')
+        path = os.path.join(results, name, 'safety_suite.json')
         if not os.path.isfile(path):
             print('safety_study_report: %s has no results yet (%s)' % (name, path),
                   file=sys.stderr)
             continue
         with open(path) as stream:
             data = json.load(stream)
-        what = load_suite(os.path.join(STUDY, name + '.yaml'), ROOT).description or name
+        what = load_suite(os.path.join(study, name + '.yaml'), ROOT).description or name
         rows, met, total = variant_rows(name, data)
         lines += rows
         summary.append('- `%s` (%s): every goal met in %d of %d scenarios.'
                        % (name, what, met, total))
     text = '\n'.join(lines + [''] + summary) + '\n'
-    os.makedirs(RESULTS, exist_ok=True)
-    with open(os.path.join(RESULTS, 'study.md'), 'w') as stream:
+    os.makedirs(results, exist_ok=True)
+    with open(os.path.join(results, 'study.md'), 'w') as stream:
         stream.write(text)
     print(text)
     return 0
