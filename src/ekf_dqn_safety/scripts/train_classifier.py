@@ -17,7 +17,7 @@ import yaml
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
 sys.path.insert(0, os.path.join(ROOT, 'src', 'ekf_dqn_safety', 'src'))
 
-from ekf_dqn_safety_training import pipeline  # noqa: E402
+from ekf_dqn_safety_training import model, pipeline  # noqa: E402
 
 
 def log(text):
@@ -29,7 +29,7 @@ def main():
     ap.add_argument('--config', default=os.path.join(ROOT, 'config', 'safety', 'training.yaml'))
     ap.add_argument('--work', default=os.path.join(ROOT, 'runs', 'safety_training'))
     ap.add_argument('--out', default=os.path.join(ROOT, 'src', 'ekf_dqn_safety', 'models'))
-    ap.add_argument('--arch', help='overrides the config (mobilenet_v2, resnet18, resnet50)')
+    ap.add_argument('--arch', help='overrides the config (%s)' % ', '.join(model.ARCHS))
     ap.add_argument('--make-dataset', default=os.path.join(
         ROOT, 'catkin_ws', 'devel', 'lib', 'ekf_dqn_safety', 'make_dataset'))
     ap.add_argument('--resume', action='store_true')
@@ -42,7 +42,7 @@ def main():
             cfg = yaml.safe_load(f)
         if args.arch:
             cfg['arch'] = args.arch
-            cfg['pretrained'] = cfg['pretrained'] and args.arch == 'mobilenet_v2'
+            cfg['pretrained'] = cfg['pretrained'] and args.arch in model.PRETRAINED_ARCHS
         command = ' '.join(['src/ekf_dqn_safety/scripts/train_classifier.py'] + sys.argv[1:])
         if args.evaluate_only:
             pipeline.evaluate_only(cfg, ROOT, args.work, args.out, args.make_dataset, log,

@@ -7,11 +7,12 @@ import zipfile
 import numpy as np
 import pytest
 import torch
+import torchvision
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src'))
 
-from ekf_dqn_safety_training import (dataset_io, metrics, model, pipeline,  # noqa: E402
-                                     preprocess, pretrained)
+from ekf_dqn_safety_training import (dataset_io, export, metrics, model,  # noqa: E402
+                                     pipeline, preprocess, pretrained)
 
 
 def test_preprocess_scales_clips_and_zeroes_missing_depth():
@@ -36,6 +37,30 @@ def test_model_takes_rgbd_and_gives_two_classes():
         model.build('vgg')
     with pytest.raises(ValueError):
         model.build('resnet18', pretrained_weights='/some/file.pth')
+
+
+def test_truncated_mobilenet_keeps_the_pretrained_blocks_and_exports_to_opencv(tmp_path):
+    weights = str(tmp_path / 'weights.pth')
+    torch.manual_seed(0)
+    reference = torchvision.models.mobilenet_v2()
+    for m in reference.modules():
+        if isinstance(m, torch.nn.BatchNorm2d):
+            # Untrained BatchNorm layers hold equal statistics, which the ONNX exporter merges
+            # into Identity nodes that OpenCV 4.6 cannot read; trained ones never do.
+            m.running_mean.uniform_(-0.1, 0.1)
+            m.running_var.uniform_(0.9, 1.1)
+    torch.save(reference.state_dict(), weights)
+    full = model.build('mobilenet_v2', weights).eval()
+    small = model.build('mobilenet_v2_11', weights).eval()
+    assert len(small.features) == 11 and small.classifier[1].in_features == 64
+    for a, b in zip(small.features.state_dict().values(),
+                    list(full.features.state_dict().values())):
+        assert torch.equal(a, b)
+    x = np.random.default_rng(0).normal(size=(3, 4, 60, 80)).astype(np.float32)
+    onnx_path = str(tmp_path / 'small.onnx')
+    export.export_onnx(small, onnx_path, 60, 80)
+    worst, ref = export.parity(small, onnx_path, x)
+    assert ref.shape == (3, 2) and worst <= pipeline.PARITY_TOLERANCE
 
 
 def test_widened_conv_keeps_the_rgb_filters():

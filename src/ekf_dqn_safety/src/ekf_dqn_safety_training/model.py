@@ -2,7 +2,12 @@
 import torch
 import torchvision
 
-ARCHS = ('mobilenet_v2', 'resnet18', 'resnet50')
+ARCHS = ('mobilenet_v2', 'mobilenet_v2_11', 'resnet18', 'resnet50')
+# MobileNetV2 and its truncations: how many of its 19 feature blocks are kept. At 80 x 60 px
+# the last eight blocks cost more than half of the inference (their weights, not their tiny
+# feature maps); the first eleven end at stride 16 with 64 channels.
+MOBILENET_BLOCKS = {'mobilenet_v2': 19, 'mobilenet_v2_11': 11}
+PRETRAINED_ARCHS = tuple(MOBILENET_BLOCKS)
 
 
 def widen_first_conv(conv):
@@ -19,17 +24,19 @@ def widen_first_conv(conv):
 
 
 def build(arch, pretrained_weights=None, outputs=2):
-    """arch in ARCHS. pretrained_weights: a torchvision state dict path (MobileNetV2 only);
+    """arch in ARCHS. pretrained_weights: a torchvision state dict path (PRETRAINED_ARCHS
+    only: a truncated MobileNetV2 keeps the pretrained weights of the blocks it keeps);
     without it every weight is randomly initialised (trained from scratch). outputs: the
     head's width (2 classes for person_near, one logit per column bin for person_columns)."""
     if arch not in ARCHS:
         raise ValueError('arch must be one of %s, got %r' % (', '.join(ARCHS), arch))
-    if arch == 'mobilenet_v2':
+    if arch in MOBILENET_BLOCKS:
         net = torchvision.models.mobilenet_v2()
         if pretrained_weights:
             net.load_state_dict(torch.load(pretrained_weights, map_location='cpu'))
         net.features[0][0] = widen_first_conv(net.features[0][0])
-        net.classifier[1] = torch.nn.Linear(net.last_channel, outputs)
+        net.features = net.features[:MOBILENET_BLOCKS[arch]]
+        net.classifier[1] = torch.nn.Linear(_out_channels(net.features), outputs)
         return net
     if pretrained_weights:
         raise ValueError('no pretrained weights are available here for %s' % arch)
@@ -37,6 +44,20 @@ def build(arch, pretrained_weights=None, outputs=2):
     net.conv1 = widen_first_conv(net.conv1)
     net.fc = torch.nn.Linear(net.fc.in_features, outputs)
     return net
+
+
+def describe(arch):
+    """The architecture as the model card names it."""
+    blocks = MOBILENET_BLOCKS.get(arch, 19)
+    if blocks < 19:
+        return ('%s (MobileNetV2\'s first %d of its 19 feature blocks, then global average '
+                'pooling)' % (arch, blocks))
+    return arch
+
+
+def _out_channels(features):
+    with torch.no_grad():
+        return int(features.eval()(torch.zeros(1, 4, 32, 32)).shape[1])
 
 
 class WithSoftmax(torch.nn.Module):

@@ -8,7 +8,7 @@ has three parts, in this order:
 Each writer replaces only its own part and keeps the others."""
 import os
 
-from . import column_metrics, metrics
+from . import column_metrics, metrics, model
 
 COLUMNS_MARKER = '<!-- person_columns: written by train_locator.py -->'
 
@@ -126,7 +126,7 @@ def write(path, info, size_bytes):
     text = TEMPLATE.format(
         command=info['command'], w=info['input_width'], h=info['input_height'],
         near=info['near_distance'], vis=100 * info['min_visible_fraction'],
-        thr=info['threshold'], arch=info['arch'],
+        thr=info['threshold'], arch=model.describe(info['arch']),
         pre=('ImageNet, torchvision\'s weights from ' + info['pretrained_source'])
         if info['pretrained'] else 'none (trained from scratch; not ImageNet-pretrained)',
         opset=info['opset'], size=size_bytes / 1e6, sha=info['onnx_sha256'],
@@ -218,7 +218,7 @@ def write_columns(path, info, size_bytes):
         marker=COLUMNS_MARKER, command=info['command'], w=info['input_width'],
         h=info['input_height'], bins=info['bins'], strip=info['input_width'] // info['bins'],
         dmin=info['camera_depth_range'][0], dmax=info['camera_depth_range'][1],
-        thr=info['threshold'], arch=info['arch'],
+        thr=info['threshold'], arch=model.describe(info['arch']),
         pre=('ImageNet, torchvision\'s weights from ' + info['pretrained_source'])
         if info['pretrained'] else 'none (trained from scratch; not ImageNet-pretrained)',
         opset=info['opset'], size=size_bytes / 1e6, sha=info['onnx_sha256'],

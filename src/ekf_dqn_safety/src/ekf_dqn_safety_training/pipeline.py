@@ -30,8 +30,9 @@ def check_config(cfg):
             sorted(unknown), sorted(missing)))
     if cfg['arch'] not in model.ARCHS:
         raise PipelineError('arch must be one of %s' % ', '.join(model.ARCHS))
-    if cfg['pretrained'] and cfg['arch'] != 'mobilenet_v2':
-        raise PipelineError('pretrained weights exist here only for mobilenet_v2')
+    if cfg['pretrained'] and cfg['arch'] not in model.PRETRAINED_ARCHS:
+        raise PipelineError('pretrained weights exist here only for %s'
+                            % ', '.join(model.PRETRAINED_ARCHS))
     for split in SPLITS:
         if split not in cfg['datasets']:
             raise PipelineError('datasets needs a %r entry' % split)
