@@ -1,0 +1,15 @@
+# One change from baseline.yaml (read it first): ssm/escape true. The baseline's timeouts on
+# the study seeds are deadlocks, not slow episodes: the robot stops within the protective
+# separation of a person who stands still (the man by the black target, 0.20-0.24 m away at
+# 45 degrees to its right), the learner's command (and its turn alone) would come closer,
+# and the greedy policy repeats it on every tick until the episode times out. With escape
+# the node takes, when every speed of the command is refused, whichever motion leaves the
+# most room, which moves the robot out of the state the policy is stuck in.
+description: ssm/escape true (the motion that leaves the most room when the command is refused)
+runs_root: runs/safety_study_default/escape
+shared_root: runs/safety_study_default
+results: docs/results/safety_study_default/escape
+safety_params: {ssm: {escape: true}}
+scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
+policies:
+  - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [100, 101, 102, 103, 104]}
