@@ -31,6 +31,9 @@ def main():
     parser.add_argument('--keep', help='runs root to keep the run in (default: a temp dir)')
     parser.add_argument('--safety', action='store_true',
                         help='the safety node in the loop, on config/worlds/track_people.yaml')
+    parser.add_argument('--safety-model', metavar='YAML',
+                        help='with --safety: the classifier the node reads (default: '
+                             'navigation.launch\'s, models/person_near.yaml)')
     parser.add_argument('--same-as', metavar='RUN_DIR',
                         help='a run folder (e.g. --keep ROOT/bench of another commit) whose '
                              'episodes.csv this run must equal in every column but wall clock')
@@ -44,6 +47,8 @@ def main():
     if args.safety:
         cmd += ['safety:=true',
                 'world:=' + os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')]
+        if args.safety_model:
+            cmd.append('safety_model:=' + os.path.abspath(args.safety_model))
     start = time.monotonic()
     with open(os.path.join(runs_root, 'roslaunch.log'), 'w') as log:
         subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, check=False)

@@ -18,8 +18,11 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)),
 
 
 MODELS = os.path.join(ROOT, 'src', 'ekf_dqn_safety', 'models')
-# The model each network backend reads; the box detectors' graphs come from safety.launch.
-MODEL_OF = {'near': 'person_near.yaml', 'columns': 'person_columns.yaml'}
+# The node's ~locator and the model each network backend reads (near_small: the near
+# locator with the truncated classifier); the box detectors' graphs come from safety.launch.
+LOCATOR_OF = {'near_small': 'near'}
+MODEL_OF = {'near': 'person_near.yaml', 'near_small': 'person_near_small/person_near.yaml',
+            'columns': 'person_columns.yaml'}
 
 
 def run_graph(port, locator, ticks):
@@ -28,7 +31,7 @@ def run_graph(port, locator, ticks):
     safety = locator is not None
     args = ['safety:=%s' % str(safety).lower()]
     if safety:
-        args += ['safety_locator:=' + locator,
+        args += ['safety_locator:=' + LOCATOR_OF.get(locator, locator),
                  'safety_model:=' + os.path.join(MODELS, MODEL_OF.get(locator, MODEL_OF['near']))]
     launch = subprocess.Popen(
         ['roslaunch', '-p', str(port), '--skip-log-check',
@@ -120,8 +123,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--ticks', type=int, default=600)
     ap.add_argument('--port', type=int, default=11541)
-    ap.add_argument('--locators', default='near,columns,hog,ssd',
-                    help='comma-separated safety backends, one graph each (default: all four)')
+    ap.add_argument('--locators', default='near,near_small,columns,hog,ssd',
+                    help='comma-separated safety backends, one graph each (default: all five)')
     ap.add_argument('--box-ticks', type=int, default=100,
                     help='ticks of the graphs with a box detector (ssd, hog: slower per frame)')
     ap.add_argument('--client', action='store_true', help=argparse.SUPPRESS)
