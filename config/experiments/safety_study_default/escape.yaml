@@ -1,8 +1,8 @@
 # One change from baseline.yaml (read it first): ssm/escape true. The baseline's timeouts on
-# the study seeds are deadlocks, not slow episodes: the robot stops within the protective
-# separation of a person who stands still (the man by the black target, 0.20-0.24 m away at
-# 45 degrees to its right), the learner's command (and its turn alone) would come closer,
-# and the greedy policy repeats it on every tick until the episode times out. With escape
+# the study seeds are mostly deadlocks, not slow episodes (turn_away.yaml has the count):
+# the robot stops within the protective separation of a person who stands still (the man by
+# the black target, about 0.2 m away at 45 degrees to its right), the learner's command
+# would come closer, and the greedy policy repeats it on every tick until the episode ends. With escape
 # the node takes, when every speed of the command is refused, whichever motion leaves the
 # most room, which moves the robot out of the state the policy is stuck in.
 description: ssm/escape true (the motion that leaves the most room when the command is refused)

@@ -120,6 +120,37 @@ TEST(Ssm, BacksAwayFromSomeoneClosingInWhenAllowed) {
   EXPECT_EQ(decide(kForward, {person(0.5, 0.0, -0.4, 0.0), wall}, c).command.v, 0.0);
 }
 
+TEST(Ssm, TurnsAwayFromSomeoneStandingWhenTheCommandAndItsTurnAreRefused) {
+  // The scenario suite's deadlock: the robot stands within the protective distance of
+  // someone standing still at its front right, and the learner's command is straight on
+  // (no turn of its own to keep), which would bring the front right corner closer.
+  const Obstacle standing = person(0.35, -0.33);
+  const Twist2D wanted = kForward;
+  SsmConfig c;
+  const SsmDecision stop = decide(wanted, {standing}, c);
+  EXPECT_EQ(stop.command.v, 0.0);
+  EXPECT_EQ(stop.command.omega, 0.0);
+  EXPECT_NE(stop.reason.find("stopped for person 1"), std::string::npos) << stop.reason;
+  c.turn_away_speed = 0.5;
+  const SsmDecision turn = decide(wanted, {standing}, c);
+  EXPECT_EQ(turn.command.v, 0.0);
+  EXPECT_EQ(turn.command.omega, 0.5);  // left, away from the right
+  EXPECT_NE(turn.reason.find("turning away from person 1"), std::string::npos) << turn.reason;
+  // Someone on the right turns the robot left, on the left right.
+  EXPECT_EQ(decide(wanted, {person(0.35, 0.33)}, c).command.omega, -0.5);
+  // The learner's own turn, when it is allowed, comes first.
+  EXPECT_EQ(decide({0.12, -0.15}, {standing}, c).command.omega, -0.15);
+  // Not when the turn would sweep the robot's left side into something beside it (with no
+  // slack: one tick of a 0.5 rad/s turn moves a corner less than the default 0.02 m).
+  c.slack = 0.0;
+  Obstacle left = person(0.10, 0.30);
+  left.kind = ObstacleKind::kUnknown;
+  left.id = 2;
+  const SsmDecision held = decide(wanted, {standing, left}, c);
+  EXPECT_EQ(held.command.v, 0.0);
+  EXPECT_EQ(held.command.omega, 0.0);
+}
+
 TEST(Ssm, EscapeDrivesOnWhenThatLeavesMoreRoomThanStopping) {
   // Lockstep's reaction time: a command holds for the 0.5 s control tick. A walker comes
   // down the robot's right side at 1 m/s toward its rear, drifting in at 0.3 m/s: every

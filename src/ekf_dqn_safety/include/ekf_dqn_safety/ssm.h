@@ -52,6 +52,11 @@ struct SsmConfig {
   // standing still), moving only when that beats standing by more than `slack`: a blind
   // walker on course for a standing robot is better let pass by driving on.
   bool escape = false;
+  // rad/s; > 0: when every speed of the command and its own turn in place are refused, turn
+  // in place at this rate away from the obstacle that refused them, if that brings no one
+  // closer. A greedy policy repeats its command while its state stays the same, so a robot
+  // held beside someone who stands still would otherwise wait there until the episode ends.
+  double turn_away_speed = 0.0;
   // s; > 0: a command is also refused when keeping it this long (the learner's intent, not
   // braked) would bring someone closer than the protective distance where standing still
   // would not: a walker on course to cross the route is waited for before the robot enters

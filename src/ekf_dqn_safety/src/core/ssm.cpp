@@ -124,6 +124,8 @@ void checkSsmConfig(const SsmConfig& c) {
   need(c.speed_steps >= 1 && c.speed_steps <= 1000, "speed_steps", "in [1, 1000]");
   need(c.lookahead >= 0.0 && c.lookahead <= 10.0, "lookahead", "in [0, 10] s");
   need(c.back_away_speed >= 0.0 && c.back_away_speed <= 1.0, "back_away_speed", "in [0, 1] m/s");
+  need(c.turn_away_speed >= 0.0 && c.turn_away_speed <= 3.0, "turn_away_speed",
+       "in [0, 3] rad/s");
   need(c.robot_length > 0.0 && c.robot_width > 0.0, "robot_length/robot_width", "> 0 m");
 }
 
@@ -253,6 +255,15 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
     d.command = {0.0, wanted.omega};
     d.reason = "turning in place, away from " + obstacleLabel(o);
     return d;
+  }
+  if (c.turn_away_speed > 0.0) {
+    // Away from it: its side of the robot's heading turns back (left when it is on the right).
+    const Twist2D away{0.0, o.y < 0.0 ? c.turn_away_speed : -c.turn_away_speed};
+    if (blocker(away) < 0) {
+      d.command = away;
+      d.reason = "turning away from " + obstacleLabel(o);
+      return d;
+    }
   }
   if (c.back_away_speed > 0.0) {
     const Twist2D back{-c.back_away_speed, 0.0};

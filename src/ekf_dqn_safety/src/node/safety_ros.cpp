@@ -60,6 +60,7 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.get("ssm/speed_steps", o.ssm.speed_steps);
   p.get("ssm/back_away_speed", o.ssm.back_away_speed);
   p.get("ssm/escape", o.ssm.escape);
+  p.get("ssm/turn_away_speed", o.ssm.turn_away_speed);
   p.get("ssm/lookahead", o.ssm.lookahead);
   p.get("ssm/robot_length", o.ssm.robot_length);
   p.get("ssm/robot_width", o.ssm.robot_width);
