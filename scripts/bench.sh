@@ -29,9 +29,11 @@ section "EKF core (targets: predict + update <= 10 us, P = 2 prediction <= 5 us)
 section "EKF node, event mode, C++ sender: ceiling with none dropped (target >= 20000 msgs/s), CPU at a robot's rate, median latency stamp -> ekf/odom (target <= 1 ms)"
 /usr/bin/python3 src/ekf_dqn_estimation/bench/node_throughput.py || status=1
 
-section "safety classifier and column locator, cv::dnn per frame (target <= 5 ms median each)"
+section "safety classifier, column locator and the small classifier, cv::dnn per frame (target <= 5 ms median each)"
 "$lib/ekf_dqn_safety/safety_bench" src/ekf_dqn_safety/models/person_near.yaml config/sensors.yaml \
   300 src/ekf_dqn_safety/models/person_columns.yaml || status=1
+"$lib/ekf_dqn_safety/safety_bench" src/ekf_dqn_safety/models/person_near_small/person_near.yaml \
+  config/sensors.yaml 300 || status=1
 
 section "real-camera person detectors, whole locate() per frame on the annotated photos (target <= 5 ms median each)"
 "$lib/ekf_dqn_safety/person_bench" src/ekf_dqn_safety/test/fixtures/people_frames.yaml \
@@ -48,8 +50,10 @@ section "training run through the full ROS stack, EKF-DQN(p=1), $episodes episod
 /usr/bin/python3 scripts/bench_training.py --episodes "$episodes" || status=1
 
 safety_episodes="${BENCH_SAFETY_EPISODES:-20}"
-section "training run with the safety node in the loop, people track, $safety_episodes episodes (target >= 250 steps/s)"
+section "training run with the safety node in the loop, people track, $safety_episodes episodes, the classifier then the small one (target >= 250 steps/s)"
 /usr/bin/python3 scripts/bench_training.py --episodes "$safety_episodes" --safety || status=1
+/usr/bin/python3 scripts/bench_training.py --episodes "$safety_episodes" --safety \
+  --safety-model src/ekf_dqn_safety/models/person_near_small/person_near.yaml || status=1
 
 section "experiment sweep: 1 vs N ROS graphs at a time, local engine vs Ray (make reproduce: target <= 30 min)"
 /usr/bin/python3 scripts/bench_sweep.py || status=1

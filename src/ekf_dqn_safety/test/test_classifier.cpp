@@ -9,14 +9,24 @@
 
 using namespace ekf_dqn_safety;
 
-TEST(Classifier, OpenCvMatchesPyTorch) {
-  PersonClassifier c(loadModelInfo(MODEL_DIR "/person_near.yaml"));
-  const ModelSamples s(MODEL_DIR);
+namespace {
+// The node's own preprocessing and cv::dnn against PyTorch's output on the frames the
+// training run saved beside the model.
+void expectParityWithPyTorch(const std::string& dir) {
+  PersonClassifier c(loadModelInfo(dir + "/person_near.yaml"));
+  const ModelSamples s(dir);
   for (int i = 0; i < s.frames; ++i) {
     const float p = c.pNear(makeBlob(s.view(i), c.info()));
-    EXPECT_NEAR(p, s.p_near_torch[i], 1e-4) << "frame " << i;
-    EXPECT_EQ(p >= 0.5f, s.near[i] == 1) << "frame " << i << " p " << p;
+    EXPECT_NEAR(p, s.p_near_torch[i], 1e-4) << dir << " frame " << i;
+    EXPECT_EQ(p >= 0.5f, s.near[i] == 1) << dir << " frame " << i << " p " << p;
   }
+}
+}  // namespace
+
+TEST(Classifier, OpenCvMatchesPyTorch) { expectParityWithPyTorch(MODEL_DIR); }
+
+TEST(Classifier, SmallModelOpenCvMatchesPyTorch) {
+  expectParityWithPyTorch(MODEL_DIR "/person_near_small");
 }
 
 namespace {
