@@ -84,8 +84,10 @@ class EvalTask:
         if params and setting == 'safety_on':
             self.args.append('safety_params:=%s' % params)
         if suite.locator and setting == 'safety_on':
-            self.args += ['safety_locator:=%s' % suite.locator, 'safety_model:=%s' % os.path.join(
-                ROOT, 'src', 'ekf_dqn_safety', 'models', ss.LOCATOR_MODELS[suite.locator])]
+            model = os.path.join(ROOT, 'src', 'ekf_dqn_safety', 'models',
+                                 ss.LOCATOR_MODELS[suite.locator])
+            self.args += ['safety_locator:=%s' % ss.NODE_LOCATOR.get(suite.locator, suite.locator),
+                          'safety_model:=%s' % model]
         self.what = self.left()
 
     def left(self):

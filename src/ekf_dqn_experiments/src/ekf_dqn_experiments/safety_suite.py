@@ -30,8 +30,11 @@ _SCENARIO_KEYS = {'description', 'world', 'people', 'people_yield', 'eval_seed',
 _SUITE_KEYS = {'description', 'runs_root', 'results', 'scenarios', 'policies', 'shared_root',
                'safety_params', 'locator'}
 # The perception backends the suite can evaluate, and the model each one loads (ssd and hog
-# see real people; a suite of capsule people has no use for them).
-LOCATOR_MODELS = {'near': 'person_near.yaml', 'columns': 'person_columns.yaml'}
+# see real people; a suite of capsule people has no use for them). near_small is the near
+# locator with the truncated classifier.
+LOCATOR_MODELS = {'near': 'person_near.yaml', 'near_small': 'person_near_small/person_near.yaml',
+                  'columns': 'person_columns.yaml'}
+NODE_LOCATOR = {'near_small': 'near'}  # the node's ~locator where it is not the suite's name
 _POLICY_KEYS = {'name', 'label', 'algo', 'seeds', 'episodes', 'scenario', 'safety',
                 'eval_episodes'}
 
