@@ -61,6 +61,10 @@ class TrainTask(SweepTask):
                     results=suite.results, eval_episodes=POLICY_EVAL_EPISODES)
         super().__init__(Job(group, seed, suite.policy_dir(policy, seed)), spec)
         self.extra = ['safety:=%s' % str(policy.safety).lower()]
+        # A policy trained with the node in the loop trains with the node this suite
+        # evaluates (its defaults move on; a suite's numbers should not).
+        if policy.safety and suite.safety_params_path():
+            self.extra.append('safety_params:=%s' % suite.safety_params_path())
         if policy.scenario:
             self.extra += scenario_args(suite, suite.scenario(policy.scenario))
 

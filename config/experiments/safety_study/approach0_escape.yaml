@@ -7,7 +7,7 @@ description: approach0, then ssm/escape true
 runs_root: runs/safety_study/approach0_escape
 shared_root: runs/safety_study
 results: docs/results/safety_study/approach0_escape
-safety_params: {ssm: {person_approach_speed: 0.0, escape: true}}
+safety_params: {ssm: {person_approach_speed: 0.0, escape: true, turn_away_speed: 0.0}}
 scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
 policies:
   - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [100, 101, 102]}

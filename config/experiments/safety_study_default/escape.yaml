@@ -9,7 +9,7 @@ description: ssm/escape true (the motion that leaves the most room when the comm
 runs_root: runs/safety_study_default/escape
 shared_root: runs/safety_study_default
 results: docs/results/safety_study_default/escape
-safety_params: {ssm: {escape: true}}
+safety_params: {ssm: {escape: true, turn_away_speed: 0.0}}
 scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
 policies:
   - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [100, 101, 102, 103, 104]}

@@ -127,6 +127,7 @@ TEST(Ssm, TurnsAwayFromSomeoneStandingWhenTheCommandAndItsTurnAreRefused) {
   const Obstacle standing = person(0.35, -0.33);
   const Twist2D wanted = kForward;
   SsmConfig c;
+  c.turn_away_speed = 0.0;
   const SsmDecision stop = decide(wanted, {standing}, c);
   EXPECT_EQ(stop.command.v, 0.0);
   EXPECT_EQ(stop.command.omega, 0.0);
@@ -204,6 +205,9 @@ TEST(Ssm, ConfigurationIsChecked) {
   EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
   c = SsmConfig{};
   c.speed_steps = 0;
+  EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
+  c = SsmConfig{};
+  c.turn_away_speed = -0.5;
   EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
   EXPECT_NO_THROW(checkSsmConfig(SsmConfig{}));
 }

@@ -56,7 +56,7 @@ struct SsmConfig {
   // in place at this rate away from the obstacle that refused them, if that brings no one
   // closer. A greedy policy repeats its command while its state stays the same, so a robot
   // held beside someone who stands still would otherwise wait there until the episode ends.
-  double turn_away_speed = 0.0;
+  double turn_away_speed = 0.5;
   // s; > 0: a command is also refused when keeping it this long (the learner's intent, not
   // braked) would bring someone closer than the protective distance where standing still
   // would not: a walker on course to cross the route is waited for before the robot enters

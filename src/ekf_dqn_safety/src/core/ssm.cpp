@@ -256,15 +256,6 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
     d.reason = "turning in place, away from " + obstacleLabel(o);
     return d;
   }
-  if (c.turn_away_speed > 0.0) {
-    // Away from it: its side of the robot's heading turns back (left when it is on the right).
-    const Twist2D away{0.0, o.y < 0.0 ? c.turn_away_speed : -c.turn_away_speed};
-    if (blocker(away) < 0) {
-      d.command = away;
-      d.reason = "turning away from " + obstacleLabel(o);
-      return d;
-    }
-  }
   if (c.back_away_speed > 0.0) {
     const Twist2D back{-c.back_away_speed, 0.0};
     // Worth it when it leaves more room at the instant they would come closest.
@@ -275,6 +266,16 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
     if (blocker(back) < 0 && away[k] > still[k] + c.slack) {
       d.command = back;
       d.reason = "backing away from " + obstacleLabel(o);
+      return d;
+    }
+  }
+  // After backing away, which does more against someone closing in.
+  if (c.turn_away_speed > 0.0) {
+    // Away from it: its side of the robot's heading turns back (left when it is on the right).
+    const Twist2D away{0.0, o.y < 0.0 ? c.turn_away_speed : -c.turn_away_speed};
+    if (blocker(away) < 0) {
+      d.command = away;
+      d.reason = "turning away from " + obstacleLabel(o);
       return d;
     }
   }
