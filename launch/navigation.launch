@@ -29,8 +29,8 @@
   <arg name="safety_clear_frames" default="" doc="safety node ~clear_frames; empty: its config's"/>
   <arg name="safety_params" default="" doc="YAML of safety node keys overriding config/safety/safety_node.yaml's"/>
   <arg name="safety_locator" default="" doc="safety node ~locator (near | columns | ssd | hog); empty: its config's"/>
-  <arg name="safety_model" default="$(find ekf_dqn_safety)/models/person_near.yaml"
-       doc="safety node ~model (near / columns: the model's .yaml)"/>
+  <arg name="safety_model" default="$(find ekf_dqn_safety)/models/person_near_small/person_near.yaml"
+       doc="safety node ~model (near / columns: the model's .yaml; default: the small classifier, models/person_near.yaml the full one)"/>
   <arg name="people_yield" default=""
        doc="true: people wait while their next step would touch the robot; empty: config/sim.yaml's"/>
 

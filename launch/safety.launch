@@ -4,8 +4,8 @@
   <arg name="enabled" default="true"/>
   <arg name="lockstep" default="true" doc="wait for each tick's manifest and frame"/>
   <arg name="locator" default="" doc="near | columns | ssd | hog; empty: config/safety/safety_node.yaml's"/>
-  <arg name="model" default="$(find ekf_dqn_safety)/models/person_near.yaml"
-       doc="near / columns: the model's .yaml"/>
+  <arg name="model" default="$(find ekf_dqn_safety)/models/person_near_small/person_near.yaml"
+       doc="near / columns: the model's .yaml (default: the small classifier; models/person_near.yaml the full one)"/>
   <arg name="ssd_dir" default="$(find ekf_dqn_safety)/models"
        doc="ssd: the folder of ssdlite_person.pbtxt and ssdlite_person/ (scripts/fetch_ssd_model.sh)"/>
   <arg name="config_dir" default="$(dirname)/../config"/>

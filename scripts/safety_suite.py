@@ -51,6 +51,20 @@ def scenario_args(suite, scenario):
     return args
 
 
+def node_args(suite):
+    """The safety node as the suite configures it, for every run with the node in the loop
+    (a policy trained with it too): the node's defaults move on, a suite's numbers should not."""
+    args = []
+    if suite.safety_params_path():
+        args.append('safety_params:=%s' % suite.safety_params_path())
+    if suite.locator:
+        model = os.path.join(ROOT, 'src', 'ekf_dqn_safety', 'models',
+                             ss.LOCATOR_MODELS[suite.locator])
+        args += ['safety_locator:=%s' % ss.NODE_LOCATOR.get(suite.locator, suite.locator),
+                 'safety_model:=%s' % model]
+    return args
+
+
 class TrainTask(SweepTask):
     """One (policy, seed): trained, then greedily evaluated on the world it trained on."""
 
@@ -61,10 +75,8 @@ class TrainTask(SweepTask):
                     results=suite.results, eval_episodes=POLICY_EVAL_EPISODES)
         super().__init__(Job(group, seed, suite.policy_dir(policy, seed)), spec)
         self.extra = ['safety:=%s' % str(policy.safety).lower()]
-        # A policy trained with the node in the loop trains with the node this suite
-        # evaluates (its defaults move on; a suite's numbers should not).
-        if policy.safety and suite.safety_params_path():
-            self.extra.append('safety_params:=%s' % suite.safety_params_path())
+        if policy.safety:
+            self.extra += node_args(suite)
         if policy.scenario:
             self.extra += scenario_args(suite, suite.scenario(policy.scenario))
 
@@ -84,14 +96,8 @@ class EvalTask:
         self.seed = scenario.eval_seed + seed
         self.episodes = policy.episodes_on(scenario)
         self.args = scenario_args(suite, scenario)
-        params = suite.safety_params_path()
-        if params and setting == 'safety_on':
-            self.args.append('safety_params:=%s' % params)
-        if suite.locator and setting == 'safety_on':
-            model = os.path.join(ROOT, 'src', 'ekf_dqn_safety', 'models',
-                                 ss.LOCATOR_MODELS[suite.locator])
-            self.args += ['safety_locator:=%s' % ss.NODE_LOCATOR.get(suite.locator, suite.locator),
-                          'safety_model:=%s' % model]
+        if setting == 'safety_on':
+            self.args += node_args(suite)
         self.what = self.left()
 
     def left(self):

@@ -12,6 +12,7 @@ results: docs/results/safety_suite_default
 # The node as it was when these results were made: ssm/turn_away_speed came later (its
 # default is 0.5 rad/s since config/experiments/safety_study_default/turn_away.yaml).
 safety_params: {ssm: {turn_away_speed: 0.0}}
+locator: near  # the full classifier these results were made with
 scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
 policies:
   - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [0, 1, 2, 3, 4]}

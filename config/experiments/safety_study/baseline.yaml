@@ -10,6 +10,7 @@ runs_root: runs/safety_study/baseline
 shared_root: runs/safety_study
 results: docs/results/safety_study/baseline
 safety_params: {ssm: {person_approach_speed: 0.5, turn_away_speed: 0.0}}
+locator: near  # the full classifier these results were made with
 scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
 policies:
   - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [100, 101, 102]}

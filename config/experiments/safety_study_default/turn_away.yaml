@@ -13,6 +13,7 @@ runs_root: runs/safety_study_default/turn_away
 shared_root: runs/safety_study_default
 results: docs/results/safety_study_default/turn_away
 safety_params: {ssm: {turn_away_speed: 0.5}}
+locator: near  # the full classifier these results were made with
 scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
 policies:
   - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [100, 101, 102, 103, 104]}

@@ -60,8 +60,11 @@ STUDY = os.path.join(ROOT, 'config', 'experiments', 'safety_study')
 def test_study_variants_share_policies_and_node_off_runs():
     base = ss.load_suite(os.path.join(STUDY, 'baseline.yaml'), ROOT)
     variant = ss.load_suite(os.path.join(STUDY, 'approach0.yaml'), ROOT)
-    assert base.safety_params == {'ssm': {'person_approach_speed': 0.5}}
-    assert variant.safety_params == {'ssm': {'person_approach_speed': 0.0}}
+    # Each pins the node it was run with (turn_away_speed came after the study).
+    assert base.safety_params == {'ssm': {'person_approach_speed': 0.5, 'turn_away_speed': 0.0}}
+    assert variant.safety_params == {'ssm': {'person_approach_speed': 0.0,
+                                             'turn_away_speed': 0.0}}
+    assert base.locator == variant.locator == 'near'
     assert variant.safety_params_path().startswith(variant.runs_root)
     scenario, policy = variant.scenarios[0], variant.policies[0]
     seed = policy.seeds[0]

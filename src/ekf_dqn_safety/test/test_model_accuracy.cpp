@@ -1,4 +1,4 @@
-// The committed model on held-out frames generated now, with seeds and worlds training
+// The committed models on held-out frames generated now, with seeds and worlds training
 // never saw, classified through the deployed path (makeBlob + cv::dnn). Bars of the
 // safety module: accuracy >= 98 %, recall >= 99 % for people within 0.8 m.
 #include <gtest/gtest.h>
@@ -19,8 +19,8 @@ struct Band {
   int frames = 0, correct = 0;
 };
 
-void evaluate(DatasetConfig cfg, const char* name) {
-  PersonClassifier c(loadModelInfo(MODEL_DIR "/person_near.yaml"));
+void evaluate(DatasetConfig cfg, const char* name, const char* model) {
+  PersonClassifier c(loadModelInfo(model));
   cfg.camera = loadCameraConfig(REPO_DIR "/config/sensors.yaml");
   cfg.near_distance = c.info().near_distance;
   DatasetGenerator g(cfg);
@@ -63,13 +63,19 @@ void evaluate(DatasetConfig cfg, const char* name) {
   EXPECT_LT(refused, cfg.frames / 5) << name;
 }
 
+// Both committed classifiers: the small one is the node's default, the full one made the
+// earlier results.
+const char* const kFull = MODEL_DIR "/person_near.yaml";
+const char* const kSmall = MODEL_DIR "/person_near_small/person_near.yaml";
+
 }  // namespace
 
 TEST(CommittedModel, HeldOutGeneratedRooms) {
   DatasetConfig cfg;
   cfg.frames = 1500;
   cfg.seed = 1001;  // training used seeds 1 and 2
-  evaluate(cfg, "rooms, seed 1001");
+  evaluate(cfg, "rooms, seed 1001", kFull);
+  evaluate(cfg, "small model, rooms, seed 1001", kSmall);
 }
 
 TEST(CommittedModel, HeldOutTrackWorlds) {
@@ -79,5 +85,6 @@ TEST(CommittedModel, HeldOutTrackWorlds) {
   cfg.file_world_share = 1.0;
   cfg.file_worlds = {ekf_dqn_sim::loadWorldFile(REPO_DIR "/config/worlds/track.yaml"),
                      ekf_dqn_sim::loadWorldFile(REPO_DIR "/config/worlds/track_people.yaml")};
-  evaluate(cfg, "track worlds, seed 1002");
+  evaluate(cfg, "track worlds, seed 1002", kFull);
+  evaluate(cfg, "small model, track worlds, seed 1002", kSmall);
 }
