@@ -44,7 +44,7 @@ def nearest_bearing(odom, people):
 
 def decision(reason):
     """The node's reason string reduced to a category ("stopped, sonar return", ...)."""
-    for verb in ('slowed', 'stopped', 'turning in place', 'backing away'):
+    for verb in ('slowed', 'stopped', 'turning in place', 'turning away', 'backing away'):
         if reason.startswith(verb):
             kind = 'sonar return' if 'sonar return' in reason else 'person'
             return '%s, %s' % (verb, kind)

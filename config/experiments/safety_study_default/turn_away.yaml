@@ -1,6 +1,7 @@
 # One change from baseline.yaml (read it first): ssm/turn_away_speed 0.5 rad/s. The baseline's
-# timeouts on the study seeds are deadlocks, not slow episodes (scripts/safety_breakdown.py
-# and the bags): in 17 of its 28 the robot stood longest beside the man by the black target
+# timeouts on the study seeds are mostly deadlocks, not slow episodes (scripts/safety_breakdown.py
+# and the bags): in 17 of its 30 (28 outside crossing_distracted, which was not read) the
+# robot stood longest beside the man by the black target
 # (0.54-0.69 m centre to centre, about 0.2 m surface to surface: inside the 0.25 m protective
 # separation), 13 of them for 4.7-6.4 s; the greedy policy, whose state does not change while
 # the robot stands, asks for the same straight-on command on every tick (seed 101's episode
