@@ -7,7 +7,8 @@ stamp. ~expect says what the world holds:
   brake        a person 0.8 m ahead, with person_approach_speed 0.5 (any person may step
                toward the robot): stopped within one tick, never touching them;
   approach     the same person with the default (each track's own velocity): the robot
-               slows, then stops short of them, never touching them;
+               slows, stops short of them and turns in place away from them (the stand-in
+               learner keeps asking for the same command), never touching them;
   pass         a person 4 m ahead walking away: every command goes through unchanged, every
                frame through the backend ~locator names (a prefix of safety/status's);
   camera_stop  a person 4 m ahead, but the frames reach the safety node through this client,
@@ -135,7 +136,10 @@ class SafetyGate(unittest.TestCase):
             self.assertFalse(any(self.status.by_stamp[s].hit_person for s in self.stamps))
         elif self.expect == 'approach':
             self.assertTrue(any(0.0 < v < SPEED for v in speeds), (speeds, reasons))
-            self.assertEqual(speeds[-3:], [0.0] * 3, reasons)
+            self.assertIn(0.0, speeds, reasons)
+            first_stop = speeds.index(0.0)
+            self.assertTrue(any(r.startswith('turning away from person')
+                                for r in reasons[first_stop:]), (speeds, reasons))
             last = self.status.by_stamp[self.stamps[-1]]
             self.assertFalse(any(self.status.by_stamp[s].hit_person for s in self.stamps))
             # Ground truth (metrics only): it stopped short of them, by about the distance
