@@ -124,8 +124,7 @@ void checkSsmConfig(const SsmConfig& c) {
   need(c.speed_steps >= 1 && c.speed_steps <= 1000, "speed_steps", "in [1, 1000]");
   need(c.lookahead >= 0.0 && c.lookahead <= 10.0, "lookahead", "in [0, 10] s");
   need(c.back_away_speed >= 0.0 && c.back_away_speed <= 1.0, "back_away_speed", "in [0, 1] m/s");
-  need(c.turn_away_speed >= 0.0 && c.turn_away_speed <= 3.0, "turn_away_speed",
-       "in [0, 3] rad/s");
+  need(c.turn_away_speed >= 0.0 && c.turn_away_speed <= 3.0, "turn_away_speed", "in [0, 3] rad/s");
   need(c.robot_length > 0.0 && c.robot_width > 0.0, "robot_length/robot_width", "> 0 m");
 }
 
