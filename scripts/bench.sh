@@ -43,7 +43,9 @@ section "safety node latency, frame + command to gated command (target <= 10 ms)
 /usr/bin/python3 src/ekf_dqn_safety/bench/node_latency.py || status=1
 
 section "learner step without ROS (act + observe, one batch-64 update)"
-(cd src/ekf_dqn_learning/src && /usr/bin/python3 -m ekf_dqn_learning.bench) || status=1
+(cd src/ekf_dqn_learning/src && /usr/bin/python3 -m ekf_dqn_learning.bench &&
+  /usr/bin/python3 -m ekf_dqn_learning.bench --config ../../../config/learner/ekf_dqn_p1.yaml) ||
+  status=1
 
 episodes="${BENCH_EPISODES:-150}"
 section "training run through the full ROS stack, EKF-DQN(p=1), $episodes episodes (target <= 180 s for 150)"

@@ -34,6 +34,9 @@ def main():
     parser.add_argument('--safety-model', metavar='YAML',
                         help='with --safety: the classifier the node reads (default: '
                              'navigation.launch\'s, models/person_near.yaml)')
+    parser.add_argument('--safety-params', metavar='YAML',
+                        help='with --safety: safety node keys overriding '
+                             'config/safety/safety_node.yaml\'s (e.g. threads: 1)')
     parser.add_argument('--same-as', metavar='RUN_DIR',
                         help='a run folder (e.g. --keep ROOT/bench of another commit) whose '
                              'episodes.csv this run must equal in every column but wall clock')
@@ -49,6 +52,8 @@ def main():
                 'world:=' + os.path.join(ROOT, 'config', 'worlds', 'track_people.yaml')]
         if args.safety_model:
             cmd.append('safety_model:=' + os.path.abspath(args.safety_model))
+        if args.safety_params:
+            cmd.append('safety_params:=' + os.path.abspath(args.safety_params))
     start = time.monotonic()
     with open(os.path.join(runs_root, 'roslaunch.log'), 'w') as log:
         subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, check=False)

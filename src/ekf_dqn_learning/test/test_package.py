@@ -25,8 +25,10 @@ def test_every_module_imports_without_rospy():
 
 def test_bench_measures_a_positive_time_for_every_algorithm():
     ekf_features = {'source': 'ekf_prediction', 'prediction_horizon': 2}
+    sonar_features = dict(ekf_features, sonar=True)  # the default config's state has the ring
     for overrides in ({'algorithm': 'dqn'}, {'algorithm': 'qlearning'},
-                      {'algorithm': 'ekf_dqn', 'features': ekf_features}):
+                      {'algorithm': 'ekf_dqn', 'features': ekf_features},
+                      {'algorithm': 'ekf_dqn', 'features': sonar_features}):
         overrides['dqn'] = {'hidden_layers': [16]}
         median, best = measure(resolve(overrides), steps=200, warmup=70)
         assert 0.0 < best <= median

@@ -31,8 +31,10 @@ def measure(config, steps=2000, warmup=200, seed=0, chunk=200):
         x, y, v, omega = rng.normal(size=4)
         predictions = [PredictedState(p, *rng.normal(size=5))
                        for p in range(1, features.prediction_horizon + 1)]
+        sonar = tuple(rng.uniform(0.0, features.sonar_max_range, features.sonar_count)) \
+            if features.sonar else None
         return Observation(stamp=0.0, gps_x=x, gps_y=y, odom_v=v, imu_omega=omega,
-                           mission=mission, predictions=predictions)
+                           mission=mission, predictions=predictions, sonar_ranges=sonar)
 
     state = features.extract(random_observation())
     chunk_ms = []
