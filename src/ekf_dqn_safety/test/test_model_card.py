@@ -98,3 +98,14 @@ def test_writers_build_a_card_in_order_from_any_part(tmp_path):
     assert near_after.strip() == near.strip()
     assert columns.startswith(model_card.COLUMNS_MARKER)
     assert kept.startswith(model_card.KEPT_SECTIONS_MARKER) and 'eval\n' in kept
+
+
+def test_the_small_classifiers_card_is_what_the_writer_writes(tmp_path):
+    small = os.path.join(MODELS, 'person_near_small')
+    with open(os.path.join(small, 'person_near.yaml')) as f:
+        info = yaml.safe_load(f)
+    card = tmp_path / 'MODEL_CARD.md'
+    model_card.write(str(card), info, os.path.getsize(os.path.join(small, info['onnx'])))
+    with open(os.path.join(small, 'MODEL_CARD.md')) as f:
+        assert card.read_text() == f.read()
+    assert 'first 11 of its 19 feature blocks' in card.read_text()
