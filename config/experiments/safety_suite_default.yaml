@@ -1,9 +1,8 @@
-# The safety scenario suite (safety_suite.yaml) with the track policy of today's default:
-# EKF-DQN(1) with validation rounds, 3-step returns and the sonar in the state, trained on the
-# empty track on the report seeds 0-4. safety_suite.yaml's policies are older than that default
-# (one-step returns, no sonar, final networks); this spec asks whether the node's verdicts hold
-# for the policy users train today. The people-trained policy (about 30 minutes a seed with the
-# safety node in the loop) is not repeated here.
+# The safety scenario suite with the track policy of the learner's default of 2026-12-22
+# (EKF-DQN(1) with validation rounds, 3-step returns and the sonar in the state, trained on
+# the empty track on the report seeds 0-4) and the node of that day (before turn_away_speed
+# and the small classifier, pinned below). It asked whether the node's verdicts held for that
+# policy; safety_suite.yaml (make safety-scenario) is the suite with today's node.
 #   scripts/safety_suite.py config/experiments/safety_suite_default.yaml --jobs 2
 # Results: docs/results/safety_suite_default/safety_suite.{md,json} and a figure per scenario.
 description: the safety scenario suite, safety node off vs on, the track policy of today's default
