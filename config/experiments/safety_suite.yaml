@@ -14,6 +14,9 @@
 description: the safety scenario suite, safety node off vs on, two policies
 runs_root: runs/safety_suite
 results: docs/results
+# Pinned, so that these results stay what a rerun gives when the defaults move on.
+safety_params: {ssm: {turn_away_speed: 0.5}}
+locator: near_small
 scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
 policies:
   - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [0, 1, 2, 3, 4]}

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "ekf_dqn_safety/ssm.h"
@@ -140,16 +141,46 @@ TEST(Ssm, TurnsAwayFromSomeoneStandingWhenTheCommandAndItsTurnAreRefused) {
   // Someone on the right turns the robot left, on the left right.
   EXPECT_EQ(decide(wanted, {person(0.35, 0.33)}, c).command.omega, -0.5);
   // The learner's own turn, when it is allowed, comes first.
-  EXPECT_EQ(decide({0.12, -0.15}, {standing}, c).command.omega, -0.15);
-  // Not when the turn would sweep the robot's left side into something beside it (with no
-  // slack: one tick of a 0.5 rad/s turn moves a corner less than the default 0.02 m).
-  c.slack = 0.0;
+  const SsmDecision own = decide({0.12, -0.15}, {standing}, c);
+  EXPECT_EQ(own.command.v, 0.0);
+  EXPECT_EQ(own.command.omega, -0.15);
+  EXPECT_NE(own.reason.find("turning in place"), std::string::npos) << own.reason;
+  // Not when either turn would sweep the robot's body closer to something: here the left
+  // side toward a return beside it, or the front right corner toward the person.
   Obstacle left = person(0.10, 0.30);
   left.kind = ObstacleKind::kUnknown;
   left.id = 2;
   const SsmDecision held = decide(wanted, {standing, left}, c);
   EXPECT_EQ(held.command.v, 0.0);
   EXPECT_EQ(held.command.omega, 0.0);
+}
+
+TEST(Ssm, TurningAwayNeverBringsSomeoneStandingCloser) {
+  // The node repeats its own turn on every tick, so over many 0.1 s ticks (the reaction time
+  // of the default config) the separation from someone standing still, anywhere in front of
+  // the robot and inside the protective distance, may not shrink at all.
+  const SsmConfig c;
+  int turned = 0;
+  for (int i = 0; i <= 6; ++i) {
+    for (int j = -9; j <= 9; ++j) {
+      Obstacle o = person(0.20 + 0.05 * i, 0.05 * j);
+      double before = separationNow(o, c);
+      if (before <= 0.0 || before >= c.person_separation) continue;
+      for (int tick = 0; tick < 40; ++tick) {
+        const SsmDecision d = decide(kForward, {o}, c);
+        if (d.command.v != 0.0 || d.command.omega == 0.0) break;
+        ++turned;
+        // The robot turns by omega * 0.1 s; a standing person turns the other way in base_link.
+        const double a = -d.command.omega * c.reaction_time;
+        o = person(o.x * std::cos(a) - o.y * std::sin(a), o.x * std::sin(a) + o.y * std::cos(a));
+        const double now = separationNow(o, c);
+        EXPECT_GE(now, before - 1e-9)
+            << "person at " << 0.20 + 0.05 * i << ", " << 0.05 * j << ", tick " << tick;
+        before = now;
+      }
+    }
+  }
+  EXPECT_GT(turned, 20);  // it did turn, in many of those places
 }
 
 TEST(Ssm, EscapeDrivesOnWhenThatLeavesMoreRoomThanStopping) {
@@ -208,6 +239,8 @@ TEST(Ssm, ConfigurationIsChecked) {
   EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
   c = SsmConfig{};
   c.turn_away_speed = -0.5;
+  EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
+  c.turn_away_speed = 3.5;
   EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
   EXPECT_NO_THROW(checkSsmConfig(SsmConfig{}));
 }

@@ -52,10 +52,11 @@ struct SsmConfig {
   // standing still), moving only when that beats standing by more than `slack`: a blind
   // walker on course for a standing robot is better let pass by driving on.
   bool escape = false;
-  // rad/s; > 0: when every speed of the command and its own turn in place are refused, turn
-  // in place at this rate away from the obstacle that refused them, if that brings no one
-  // closer. A greedy policy repeats its command while its state stays the same, so a robot
-  // held beside someone who stands still would otherwise wait there until the episode ends.
+  // rad/s; > 0: when every speed of the command and its own turn in place are refused (and
+  // backing away is off or not worth it), turn in place at this rate, the way that leaves
+  // everyone more room, if that brings no one any closer than standing still would. A greedy
+  // policy repeats its command while its state stays the same, so a robot held beside someone
+  // who stands still would otherwise wait there until the episode ends. `escape` replaces it.
   double turn_away_speed = 0.5;
   // s; > 0: a command is also refused when keeping it this long (the learner's intent, not
   // braked) would bring someone closer than the protective distance where standing still

@@ -218,8 +218,8 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
   // The obstacle that rules out a candidate, or -1 when the candidate is allowed: over the
   // protective time, and, with a look-ahead, over the command kept that long.
   std::vector<double> s;
-  auto blocker = [&](const Twist2D& cmd) {
-    const double slack = cmd.v == 0.0 ? c.slack : 1e-9;
+  auto blocker = [&](const Twist2D& cmd, double slack_override = -1.0) {
+    const double slack = slack_override >= 0.0 ? slack_override : cmd.v == 0.0 ? c.slack : 1e-9;
     for (size_t i = 0; i < around.size(); ++i) {
       const double need = required(around[i], c);
       separations(cmd, around[i], horizon, c, s);
@@ -270,10 +270,19 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
   }
   // After backing away, which does more against someone closing in.
   if (c.turn_away_speed > 0.0) {
-    // Away from it: its side of the robot's heading turns back (left when it is on the right).
-    const Twist2D away{0.0, o.y < 0.0 ? c.turn_away_speed : -c.turn_away_speed};
-    if (blocker(away) < 0) {
-      d.command = away;
+    // Either way, whichever leaves everyone more room, and without the turn's slack: the node
+    // repeats its own turn every tick, so a corner may not creep closer to anyone at all.
+    double best = -std::numeric_limits<double>::infinity();
+    for (const double omega : {c.turn_away_speed, -c.turn_away_speed}) {
+      const Twist2D turn{0.0, omega};
+      if (blocker(turn, 1e-9) >= 0) continue;
+      const double m = margin(turn, around, horizon, c, s);
+      if (m > best) {
+        best = m;
+        d.command = turn;
+      }
+    }
+    if (best > -std::numeric_limits<double>::infinity()) {
       d.reason = "turning away from " + obstacleLabel(o);
       return d;
     }
