@@ -53,7 +53,8 @@ section "training run through the full ROS stack, EKF-DQN(p=1), $episodes episod
 
 safety_episodes="${BENCH_SAFETY_EPISODES:-20}"
 section "training run with the safety node in the loop, people track, $safety_episodes episodes, the classifier then the small one (target >= 250 steps/s)"
-/usr/bin/python3 scripts/bench_training.py --episodes "$safety_episodes" --safety || status=1
+/usr/bin/python3 scripts/bench_training.py --episodes "$safety_episodes" --safety \
+  --safety-model src/ekf_dqn_safety/models/person_near.yaml || status=1
 /usr/bin/python3 scripts/bench_training.py --episodes "$safety_episodes" --safety \
   --safety-model src/ekf_dqn_safety/models/person_near_small/person_near.yaml || status=1
 

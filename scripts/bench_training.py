@@ -33,7 +33,7 @@ def main():
                         help='the safety node in the loop, on config/worlds/track_people.yaml')
     parser.add_argument('--safety-model', metavar='YAML',
                         help='with --safety: the classifier the node reads (default: '
-                             'navigation.launch\'s, models/person_near.yaml)')
+                             'navigation.launch\'s, models/person_near_small/person_near.yaml)')
     parser.add_argument('--safety-params', metavar='YAML',
                         help='with --safety: safety node keys overriding '
                              'config/safety/safety_node.yaml\'s (e.g. threads: 1)')
@@ -41,6 +41,8 @@ def main():
                         help='a run folder (e.g. --keep ROOT/bench of another commit) whose '
                              'episodes.csv this run must equal in every column but wall clock')
     args = parser.parse_args()
+    if (args.safety_model or args.safety_params) and not args.safety:
+        parser.error('--safety-model and --safety-params need --safety')
 
     runs_root = args.keep or tempfile.mkdtemp(prefix='bench_training_')
     os.makedirs(runs_root, exist_ok=True)

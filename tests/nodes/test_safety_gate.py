@@ -137,9 +137,14 @@ class SafetyGate(unittest.TestCase):
         elif self.expect == 'approach':
             self.assertTrue(any(0.0 < v < SPEED for v in speeds), (speeds, reasons))
             self.assertIn(0.0, speeds, reasons)
-            first_stop = speeds.index(0.0)
-            self.assertTrue(any(r.startswith('turning away from person')
-                                for r in reasons[first_stop:]), (speeds, reasons))
+            turning = [s for s, r in zip(self.stamps, reasons)
+                       if r.startswith('turning away from person')]
+            self.assertTrue(turning, (speeds, reasons))
+            # In place, at config/safety/safety_node.yaml's turn_away_speed, either way.
+            for s in turning:
+                twist = self.cmd.by_stamp[s].twist
+                self.assertEqual(twist.linear.x, 0.0)
+                self.assertAlmostEqual(abs(twist.angular.z), 0.5, places=6)
             last = self.status.by_stamp[self.stamps[-1]]
             self.assertFalse(any(self.status.by_stamp[s].hit_person for s in self.stamps))
             # Ground truth (metrics only): it stopped short of them, by about the distance

@@ -96,6 +96,17 @@ def test_bad_study_keys_are_refused_by_name(tmp_path, extra, key):
     assert key in str(err.value)
 
 
+def test_a_policy_trained_with_the_node_is_not_shared(tmp_path):
+    path = tmp_path / 'study.yaml'
+    # baseline.yaml ends with its policies list: one more policy, trained with the node.
+    path.write_text(open(os.path.join(STUDY, 'baseline.yaml')).read() +
+                    '  - {name: people, algo: ekf_dqn_p1, seeds: [100], '
+                    'scenario: crossing_social, safety: true}\n')
+    with pytest.raises(ConfigError) as err:
+        ss.load_suite(str(path), ROOT)
+    assert 'shared_root' in str(err.value)
+
+
 def rows(n, contacts=0, caused=0, success=0, separation=0.5):
     out = []
     for i in range(n):

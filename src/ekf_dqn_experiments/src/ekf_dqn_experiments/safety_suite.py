@@ -75,7 +75,9 @@ class Suite:
     scenarios: List[Scenario] = field(default_factory=list)
     policies: List[Policy] = field(default_factory=list)
     # A study of the safety node's parameters shares the policies and the node-off
-    # evaluations (which no node parameter changes) of `shared_root`; '' : runs_root.
+    # evaluations (which no node parameter changes) of `shared_root`; '' : runs_root. A policy
+    # trained with the node in the loop is trained with the suite's node, so it cannot be
+    # shared (load_suite refuses it).
     shared_root: str = ''
     safety_params: dict = field(default_factory=dict)  # overrides config/safety/safety_node.yaml
     locator: str = ''  # the safety node's perception backend; '': its config's
@@ -178,6 +180,10 @@ def load_suite(path, root):
         suite.policies.append(_parse_policy(entry, path, 'policies[%d]' % i, suite, root))
     if len({p.name for p in suite.policies}) != len(suite.policies):
         raise ConfigError(path, 'policy names must be distinct', key='policies')
+    if suite.shared_root and any(p.safety for p in suite.policies):
+        raise ConfigError(path, 'a policy trained with the safety node (safety: true) is '
+                          'trained with this suite\'s node and cannot come from shared_root',
+                          key='shared_root')
     return suite
 
 

@@ -56,8 +56,11 @@ def describe(arch):
 
 
 def _out_channels(features):
+    training = features.training
     with torch.no_grad():
-        return int(features.eval()(torch.zeros(1, 4, 32, 32)).shape[1])
+        width = int(features.eval()(torch.zeros(1, 4, 32, 32)).shape[1])
+    features.train(training)
+    return width
 
 
 class WithSoftmax(torch.nn.Module):
