@@ -7,9 +7,12 @@
 # the robot stands, asks for the same straight-on command on every tick (seed 101's episode
 # 9: the last 60 ticks), which would bring its front corner closer.
 # `escape` (escape.yaml) changes nothing there: standing still already leaves the most room.
-# With turn_away_speed the node turns the robot in place away from him when the command is
-# refused and has no turn of its own that is allowed; a new heading is a new state.
-description: ssm/turn_away_speed 0.5 rad/s (turn in place away from whoever refused the command)
+# With turn_away_speed the node turns the robot in place, whichever way leaves everyone more
+# room and brings no one closer, when the command is refused and has no turn of its own that
+# is allowed; a new heading is a new state. (Rerun after review: the first version turned
+# away from the refusing obstacle's side with the turn's slack, which could creep a corner
+# into someone just ahead of the bumper; these results are of the fixed node.)
+description: ssm/turn_away_speed 0.5 rad/s (turn in place the way that leaves more room when the command is refused)
 runs_root: runs/safety_study_default/turn_away
 shared_root: runs/safety_study_default
 results: docs/results/safety_study_default/turn_away
