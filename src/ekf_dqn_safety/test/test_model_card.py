@@ -13,10 +13,13 @@ from ekf_dqn_safety_training import model_card  # noqa: E402
 MODELS = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'models')
 
 
-def _info(name, command):
+def _info(name, command=None):
+    """A committed model's description and ONNX size; `command`, when given, replaces the
+    one it was written by."""
     with open(os.path.join(MODELS, name + '.yaml')) as f:
         info = yaml.safe_load(f)
-    info['command'] = command
+    if command is not None:
+        info['command'] = command
     return info, os.path.getsize(os.path.join(MODELS, name + '.onnx'))
 
 
@@ -101,11 +104,8 @@ def test_writers_build_a_card_in_order_from_any_part(tmp_path):
 
 
 def test_the_small_classifiers_card_is_what_the_writer_writes(tmp_path):
-    small = os.path.join(MODELS, 'person_near_small')
-    with open(os.path.join(small, 'person_near.yaml')) as f:
-        info = yaml.safe_load(f)
     card = tmp_path / 'MODEL_CARD.md'
-    model_card.write(str(card), info, os.path.getsize(os.path.join(small, info['onnx'])))
-    with open(os.path.join(small, 'MODEL_CARD.md')) as f:
+    model_card.write(str(card), *_info('person_near_small/person_near'))
+    with open(os.path.join(MODELS, 'person_near_small', 'MODEL_CARD.md')) as f:
         assert card.read_text() == f.read()
     assert 'first 11 of its 19 feature blocks' in card.read_text()

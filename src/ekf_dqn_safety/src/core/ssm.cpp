@@ -272,17 +272,19 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
   if (c.turn_away_speed > 0.0) {
     // Either way, whichever leaves everyone more room, and without the turn's slack: the node
     // repeats its own turn every tick, so a corner may not creep closer to anyone at all.
-    double best = -std::numeric_limits<double>::infinity();
+    bool found = false;
+    double best = 0.0;
     for (const double omega : {c.turn_away_speed, -c.turn_away_speed}) {
       const Twist2D turn{0.0, omega};
       if (blocker(turn, 1e-9) >= 0) continue;
       const double m = margin(turn, around, horizon, c, s);
-      if (m > best) {
+      if (!found || m > best) {
+        found = true;
         best = m;
         d.command = turn;
       }
     }
-    if (best > -std::numeric_limits<double>::infinity()) {
+    if (found) {
       d.reason = "turning away from " + obstacleLabel(o);
       return d;
     }

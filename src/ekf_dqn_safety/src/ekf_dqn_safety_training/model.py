@@ -36,7 +36,7 @@ def build(arch, pretrained_weights=None, outputs=2):
             net.load_state_dict(torch.load(pretrained_weights, map_location='cpu'))
         net.features[0][0] = widen_first_conv(net.features[0][0])
         net.features = net.features[:MOBILENET_BLOCKS[arch]]
-        net.classifier[1] = torch.nn.Linear(_out_channels(net.features), outputs)
+        net.classifier[1] = torch.nn.Linear(net.features[-1].out_channels, outputs)
         return net
     if pretrained_weights:
         raise ValueError('no pretrained weights are available here for %s' % arch)
@@ -48,19 +48,11 @@ def build(arch, pretrained_weights=None, outputs=2):
 
 def describe(arch):
     """The architecture as the model card names it."""
-    blocks = MOBILENET_BLOCKS.get(arch, 19)
-    if blocks < 19:
-        return ('%s (MobileNetV2\'s first %d of its 19 feature blocks, then global average '
-                'pooling)' % (arch, blocks))
+    blocks, full = MOBILENET_BLOCKS.get(arch), MOBILENET_BLOCKS['mobilenet_v2']
+    if blocks is not None and blocks < full:
+        return ('%s (MobileNetV2\'s first %d of its %d feature blocks, then global average '
+                'pooling)' % (arch, blocks, full))
     return arch
-
-
-def _out_channels(features):
-    training = features.training
-    with torch.no_grad():
-        width = int(features.eval()(torch.zeros(1, 4, 32, 32)).shape[1])
-    features.train(training)
-    return width
 
 
 class WithSoftmax(torch.nn.Module):
