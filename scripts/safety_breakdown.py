@@ -17,6 +17,7 @@ import argparse
 import collections
 import math
 import os
+import re
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -46,9 +47,12 @@ def decision(reason):
     """The node's reason string reduced to a category ("stopped, sonar return", ...)."""
     for verb in ('slowed', 'stopped', 'turning in place', 'turning away', 'backing away'):
         if reason.startswith(verb):
-            kind = 'sonar return' if 'sonar return' in reason else 'person'
+            kind = next((k for k in ('sonar return', 'blank view') if k in reason), 'person')
             return '%s, %s' % (verb, kind)
-    return 'clear' if reason in ('clear', 'released', '') else 'fail-safe: ' + reason
+    if reason in ('clear', 'released', ''):
+        return 'clear'
+    # "no frame for 2.50 s": one category whatever the age.
+    return 'fail-safe: ' + re.sub(r' for [0-9.]+ s', '', reason)
 
 
 def episodes_of(bag_path):

@@ -244,3 +244,56 @@ TEST(Ssm, ConfigurationIsChecked) {
   EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
   EXPECT_NO_THROW(checkSsmConfig(SsmConfig{}));
 }
+
+TEST(Ssm, ABlankViewRefusesDrivingOnButLetsTheRobotTurnAway) {
+  // The camera measured nothing (a wall or a person nearer than its 0.5 m fills the view):
+  // no forward speed is allowed even with nothing tracked, but a turn is, so the robot is not
+  // held facing the wall until the episode ends.
+  SsmConfig c;
+  const SsmDecision alone = decide(kForward, {}, c, true);
+  EXPECT_EQ(alone.command.v, 0.0);
+  EXPECT_NE(alone.command.omega, 0.0);
+  EXPECT_EQ(alone.limiting, -1);
+  EXPECT_EQ(alone.reason, "turning away from the blank view ahead");
+  // With a sonar return just ahead of the front left, the turn goes the way that leaves it
+  // more room: left, which swings that part of the bumper back.
+  Obstacle wall = person(0.30, 0.12);
+  wall.kind = ObstacleKind::kUnknown;
+  wall.id = 4;
+  const SsmDecision turn = decide(kForward, {wall}, c, true);
+  EXPECT_EQ(turn.command.v, 0.0);
+  EXPECT_EQ(std::abs(turn.command.omega), c.turn_away_speed);
+  EXPECT_GT(predictedSeparation(turn.command, wall, c),
+            predictedSeparation({0.0, -turn.command.omega}, wall, c));
+  // The learner's own turn comes first, judged on the sonar.
+  const SsmDecision own = decide({0.2, -0.3}, {wall}, c, true);
+  EXPECT_EQ(own.command.v, 0.0);
+  EXPECT_EQ(own.command.omega, -0.3);
+  EXPECT_EQ(own.reason, "turning in place, away from the blank view ahead");
+  // Backing and turning in place are the learner's to ask for, as without a blank view.
+  EXPECT_EQ(decide({-0.1, 0.0}, {}, c, true).scale, 1.0);
+  EXPECT_EQ(decide({0.0, 0.4}, {}, c, true).scale, 1.0);
+  // Without turn_away_speed it stops, as the fail-safe did.
+  c.turn_away_speed = 0.0;
+  const SsmDecision stop = decide(kForward, {}, c, true);
+  EXPECT_EQ(stop.command.v, 0.0);
+  EXPECT_EQ(stop.command.omega, 0.0);
+  EXPECT_EQ(stop.reason, "stopped for the blank view ahead");
+  // escape never drives on into it either.
+  c.escape = true;
+  EXPECT_EQ(decide(kForward, {}, c, true).command.v, 0.0);
+  EXPECT_EQ(decide(kForward, {wall}, c, true).command.v, 0.0);
+}
+
+TEST(Ssm, ABlankViewTurnsOnlyWhereTheSonarLetsIt) {
+  // Returns close on both front corners: turning either way sweeps a corner toward one of
+  // them, so the robot stands.
+  Obstacle left = person(0.24, 0.21), right = person(0.24, -0.21);
+  left.kind = right.kind = ObstacleKind::kUnknown;
+  left.id = 1;
+  right.id = 2;
+  const SsmDecision d = decide(kForward, {left, right}, SsmConfig{}, true);
+  EXPECT_EQ(d.command.v, 0.0);
+  EXPECT_EQ(d.command.omega, 0.0);
+  EXPECT_EQ(d.reason, "stopped for the blank view ahead");
+}

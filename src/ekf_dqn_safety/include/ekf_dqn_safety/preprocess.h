@@ -21,6 +21,10 @@ struct FrameView {
   std::size_t depth_step = 0;  // bytes per row
 };
 
+// The problem of a frame whose depth image has no valid pixel: readable, but the camera
+// measured nothing (on the track: something nearer than its minimum range fills the view).
+extern const char kBlankDepth[];
+
 // Why a frame cannot be classified (wrong size or encoding, no valid depth at all), or
 // nothing when it can.
 std::optional<std::string> frameProblem(const FrameView& f, const ModelInfo& m);

@@ -76,8 +76,13 @@ struct SsmDecision {
 // Throws std::invalid_argument naming the field when a value is out of range.
 void checkSsmConfig(const SsmConfig& c);
 
-// The decision for the learner's command `wanted` given what is around.
-SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, const SsmConfig& c);
+// The decision for the learner's command `wanted` given what is around. `blank_ahead`: the
+// camera measured nothing in its view (its depth image has no valid pixel: on the track,
+// something nearer than the camera can measure fills it), so no forward translation is
+// allowed; the learner's turn, backing away and turning away are judged on `around`, which
+// must then hold every sonar return in the camera's view too.
+SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, const SsmConfig& c,
+                   bool blank_ahead = false);
 
 // The smallest surface distance between the robot's body and an obstacle while the robot
 // follows `command` for the reaction time and then brakes, and the obstacle walks on at its

@@ -4,6 +4,8 @@
 
 namespace ekf_dqn_safety {
 
+const char kBlankDepth[] = "no valid depth pixel";
+
 namespace {
 
 std::optional<std::string> encodingProblem(const FrameView& f) {
@@ -24,7 +26,7 @@ std::optional<std::string> dataProblem(const FrameView& f) {
     for (int u = 0; u < f.width; ++u)
       if (std::isfinite(row[u])) return std::nullopt;
   }
-  return std::string("no valid depth pixel");
+  return std::string(kBlankDepth);
 }
 
 }  // namespace

@@ -152,17 +152,17 @@ static Obstacle assumed(const Obstacle& o, const SsmConfig& c) {
 // motion that leaves the most room, judged over the same window. Standing still is the
 // default; a translation must beat it by `slack`, a turn in place may not lose more.
 static SsmDecision escapeDecision(const Twist2D& wanted, const std::vector<Obstacle>& around,
-                                  double horizon, int limiting, const SsmConfig& c) {
+                                  double horizon, int limiting_id, const std::string& from,
+                                  bool may_drive_on, const SsmConfig& c) {
   std::vector<double> s;
   if (c.back_away_speed > 0.0)
     horizon = std::max(horizon, c.reaction_time + c.back_away_speed / c.decel);
   const double still = margin({}, around, horizon, c, s);
   SsmDecision d;
   d.scale = 0.0;
-  d.limiting = around[static_cast<size_t>(limiting)].id;
-  const std::string from = obstacleLabel(around[static_cast<size_t>(limiting)]);
+  d.limiting = limiting_id;
   double best = still + c.slack;
-  for (int k = c.speed_steps; k > 0; --k) {
+  for (int k = may_drive_on ? c.speed_steps : 0; k > 0; --k) {
     const double scale = static_cast<double>(k) / c.speed_steps;
     const Twist2D cmd{wanted.v * scale, wanted.omega * scale};
     if (cmd.v == 0.0) break;  // a turn in place, judged below
@@ -196,11 +196,13 @@ static SsmDecision escapeDecision(const Twist2D& wanted, const std::vector<Obsta
   return d;
 }
 
-SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, const SsmConfig& c) {
+SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, const SsmConfig& c,
+                   bool blank_ahead) {
   SsmDecision d;
   d.command = wanted;
   d.reason = "clear";
-  if (seen.empty()) return d;
+  const bool forward_refused = blank_ahead && wanted.v > 0.0;
+  if (seen.empty() && !forward_refused) return d;
   std::vector<Obstacle> around;
   around.reserve(seen.size());
   for (const auto& o : seen) around.push_back(assumed(o, c));
@@ -231,7 +233,7 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
     return -1;
   };
   int limiting = -1;
-  for (int k = c.speed_steps; k > 0; --k) {
+  for (int k = forward_refused ? 0 : c.speed_steps; k > 0; --k) {
     const double scale = static_cast<double>(k) / c.speed_steps;
     const Twist2D cmd{wanted.v * scale, wanted.omega * scale};
     const int b = blocker(cmd);
@@ -246,25 +248,28 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
     }
     limiting = b;
   }
+  // Every speed was refused, by an obstacle or, with the view blank, by what fills it.
   d.scale = 0.0;
-  d.limiting = around[limiting].id;
-  const Obstacle& o = around[limiting];
-  if (c.escape) return escapeDecision(wanted, around, horizon, limiting, c);
+  d.limiting = limiting >= 0 ? around[limiting].id : -1;
+  const std::string from =
+      limiting >= 0 ? obstacleLabel(around[limiting]) : std::string("the blank view ahead");
+  if (c.escape)
+    return escapeDecision(wanted, around, horizon, d.limiting, from, !forward_refused, c);
   if (wanted.omega != 0.0 && blocker({0.0, wanted.omega}) < 0) {
     d.command = {0.0, wanted.omega};
-    d.reason = "turning in place, away from " + obstacleLabel(o);
+    d.reason = "turning in place, away from " + from;
     return d;
   }
-  if (c.back_away_speed > 0.0) {
+  if (c.back_away_speed > 0.0 && limiting >= 0) {
     const Twist2D back{-c.back_away_speed, 0.0};
     // Worth it when it leaves more room at the instant they would come closest.
-    const auto away = separations(back, o, horizon, c);
+    const auto away = separations(back, around[limiting], horizon, c);
     const auto& still = standing[static_cast<size_t>(limiting)];
     const auto k =
         static_cast<size_t>(std::min_element(still.begin(), still.end()) - still.begin());
     if (blocker(back) < 0 && away[k] > still[k] + c.slack) {
       d.command = back;
-      d.reason = "backing away from " + obstacleLabel(o);
+      d.reason = "backing away from " + from;
       return d;
     }
   }
@@ -285,12 +290,12 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
       }
     }
     if (found) {
-      d.reason = "turning away from " + obstacleLabel(o);
+      d.reason = "turning away from " + from;
       return d;
     }
   }
   d.command = {};
-  d.reason = "stopped for " + obstacleLabel(o);
+  d.reason = "stopped for " + from;
   return d;
 }
 

@@ -38,6 +38,7 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.get("hog/score_threshold", o.perception.hog.score_threshold);
   p.get("clear_frames", o.braking.clear_frames);
   p.get("camera_timeout", o.braking.camera_timeout);
+  p.get("blank_depth", o.blank_depth);
   p.get("use_sonar", o.use_sonar);
   p.get("sonar_range", o.sonar_range);
   p.get("camera/hfov_deg", o.perception.hfov_deg);
@@ -71,6 +72,7 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.get("tracks/sonar_sigma", o.tracker.sonar_sigma);
   p.rejectUnknown();
   if (!(o.frame_wait > 0)) p.fail("frame_wait", "> 0");
+  if (o.blank_depth != "brake" && o.blank_depth != "sonar") p.fail("blank_depth", "brake or sonar");
   const PerceptionOptions& v = o.perception;
   if (v.threads < 1) p.fail("threads", ">= 1");
   const bool network = v.backend == "near" || v.backend == "columns";
@@ -199,7 +201,17 @@ void SafetyRos::locate(const ImagePtr& rgb, const ImagePtr& depth) {
   Decision d;
   const auto problem = perception_.frameProblem(f);
   people_.clear();
-  if (problem) {
+  blank_view_ = problem && *problem == kBlankDepth && opt_.blank_depth == "sonar";
+  if (blank_view_) {
+    // The camera works and sees nothing it can measure: nothing for the locator, and the
+    // decision knows the view is blank.
+    ++blank_frames_;
+    ROS_INFO_THROTTLE(
+        5.0,
+        "%s: a frame with no valid depth: no driving on, the sonar judges the rest (%u so far)",
+        name(), blank_frames_);
+    d = health_.onFrame(stamp, 0.0);
+  } else if (problem) {
     ++bad_frames_;
     ROS_WARN_THROTTLE(5.0, "%s: braking on a frame it cannot read: %s (%u so far)", name(),
                       problem->c_str(), bad_frames_);
@@ -317,7 +329,8 @@ void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& g
     const double half = opt_.perception.hfov_deg * M_PI / 360.0;
     for (const auto& p : sonar_) {
       const double depth = p.x - opt_.perception.mount_x;
-      const bool seen = depth >= opt_.min_depth && depth <= opt_.max_depth &&
+      // A blank view labels nothing: every return in it may be a person.
+      const bool seen = !blank_view_ && depth >= opt_.min_depth && depth <= opt_.max_depth &&
                         std::abs(std::atan2(p.y - opt_.perception.mount_y, depth)) < half;
       (seen ? in_view : unlabelled).push_back(p);
     }
@@ -332,7 +345,8 @@ void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& g
     d.command = {};
     d.reason = health.reason;
   } else {
-    d = ekf_dqn_safety::decide({cmd.twist.linear.x, cmd.twist.angular.z}, around, ssm_);
+    d = ekf_dqn_safety::decide({cmd.twist.linear.x, cmd.twist.angular.z}, around, ssm_,
+                               blank_view_);
     out.twist = geometry_msgs::Twist();
     out.twist.linear.x = d.command.v;
     out.twist.angular.z = d.command.omega;

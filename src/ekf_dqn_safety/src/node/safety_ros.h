@@ -33,6 +33,10 @@ struct NodeOptions {
   double sonar_range = 2.5;                 // m: returns farther away are not tracked
   double min_depth = 0.5, max_depth = 4.5;  // what the depth camera can measure
   BrakingConfig braking;                    // fail-safe: frames that stop coming or cannot be read
+  // A frame with no valid depth pixel: "brake" treats it as a bad frame (the fail-safe);
+  // "sonar" as a camera that sees nothing it can measure: no driving on, the rest judged on
+  // the sonar ring, every return in the camera's view counted as unlabelled.
+  std::string blank_depth = "brake";
   SsmConfig ssm;
   bool reaction_from_commands = true;  // ssm/reaction_time 0: the command period
   TrackerConfig tracker;
@@ -67,11 +71,12 @@ class SafetyRos {
   TickGate<geometry_msgs::TwistStamped> gate_;
   std::vector<PersonPoint> people_, sonar_;  // of the newest frame / scan
   double people_stamp_ = -1.0, sonar_stamp_ = -1.0;
+  bool blank_view_ = false;  // the newest frame measured nothing (blank_depth "sonar")
   Pose2 pose_;  // dead reckoning from the commands this node let through
   double last_decision_ = -1.0;
   Twist2D last_out_;
   float last_p_ = 0.0f, last_ms_ = 0.0f;
-  unsigned frames_ = 0, gated_ = 0, bad_frames_ = 0;
+  unsigned frames_ = 0, gated_ = 0, bad_frames_ = 0, blank_frames_ = 0;
   ros::Publisher cmd_pub_, status_pub_;
   ros::Subscriber rgb_sub_, depth_sub_, sonar_sub_, manifest_sub_, cmd_sub_;
   ros::WallTimer timer_;
