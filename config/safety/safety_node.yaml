@@ -10,6 +10,7 @@ hog:                  # OpenCV's HOG people detector, the baseline
   score_threshold: 0.0  # on margin / (margin + 1)
 clear_frames: 2       # fail-safe: good frames in a row before a bad or missing one is forgotten
 camera_timeout: 1.0   # s (ROS time) from the last good frame to a command: brake after it
+blank_depth: brake    # a frame with no valid depth pixel: brake (a bad frame) | sonar (no driving on; the sonar judges turns)
 frame_wait: 2.0       # lockstep: wall s a command waits for its tick's frame and scan, then brakes
 threads: 2            # OpenCV threads for inference
 use_sonar: true       # track sonar returns the camera cannot label as possibly people

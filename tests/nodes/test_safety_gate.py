@@ -12,10 +12,16 @@ stamp. ~expect says what the world holds:
   pass         a person 4 m ahead walking away: every command goes through unchanged, every
                frame through the backend ~locator names (a prefix of safety/status's);
   camera_stop  a person 4 m ahead, but the frames reach the safety node through this client,
-               which stops relaying them after ~relay_ticks ticks: the next commands are zero;
+               which relays ~relay_ticks ticks, then ~blank_ticks ticks with the depth image
+               blanked (no valid pixel, as when a wall nearer than the camera's minimum
+               range fills it), then none: with the node's blank_depth "sonar" the blank
+               ticks turn the robot in place, with "brake" they stop it; the ticks with no
+               frame stop it;
   side         a walker coming from the left outside the camera's view: the sonar's track of
                them slows the robot before the camera sees anyone.
 """
+import array
+import math
 import threading
 import time
 import unittest
@@ -62,6 +68,7 @@ class SafetyGate(unittest.TestCase):
         rospy.init_node('safety_gate_client')
         cls.expect = rospy.get_param('~expect')
         cls.relay_ticks = rospy.get_param('~relay_ticks', 3)
+        cls.blank_ticks = rospy.get_param('~blank_ticks', 0)
         cls.locator = rospy.get_param('~locator', 'near:')  # safety/status's locator prefix
         cls.status, cls.cmd, cls.safety = Stamped(), Stamped(), Stamped()
         # Frames stamped from here on are not relayed (set once the episode's tick 0 is known;
@@ -89,7 +96,13 @@ class SafetyGate(unittest.TestCase):
 
     @classmethod
     def relay(cls, msg, topic):
-        if cls.cutoff is None or msg.header.stamp.to_nsec() < cls.cutoff:
+        stamp = msg.header.stamp.to_nsec()
+        if cls.cutoff is None or stamp < cls.cutoff:
+            cls.relay_pubs[topic].publish(msg)
+        elif stamp < cls.cutoff + cls.blank_ticks * cls.period_ns:
+            if 'depth' in topic:
+                msg.data = array.array('f', [math.nan] * (msg.width * msg.height)).tobytes()
+                msg.step = 4 * msg.width
             cls.relay_pubs[topic].publish(msg)
 
     @classmethod
@@ -166,10 +179,19 @@ class SafetyGate(unittest.TestCase):
             self.assertTrue(last.locator.startswith(self.locator), last.locator)
             self.assertGreaterEqual(last.frames_classified, TICKS)
         else:
-            n = self.relay_ticks
+            n, b = self.relay_ticks, self.blank_ticks
             self.assertEqual(speeds[:n], [SPEED] * n, reasons)
             self.assertEqual(speeds[n:], [0.0] * (TICKS - n), reasons)
-            self.assertEqual(reasons[n], 'frame of this tick missing')
+            turns = [self.cmd.by_stamp[s].twist.angular.z for s in self.stamps[n:n + b]]
+            if rospy.get_param('/safety/blank_depth') == 'sonar':
+                # Nothing tracked around: the node's own turn, at turn_away_speed.
+                self.assertEqual(reasons[n:n + b],
+                                 ['turning away from the blank view ahead'] * b)
+                self.assertEqual([abs(w) for w in turns], [0.5] * b)
+            else:
+                self.assertEqual(reasons[n:n + b], ['bad frame: no valid depth pixel'] * b)
+                self.assertEqual(turns, [0.0] * b)
+            self.assertEqual(reasons[n + b], 'frame of this tick missing')
 
 
 if __name__ == '__main__':

@@ -22,3 +22,10 @@ locator: near_small
 scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
 policies:
   - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [100, 101, 102, 103, 104]}
+# Result (docs/results/safety_study_default/study.md): rejected, "brake" stays. 22 timeouts
+# against 20 (distracted 3 -> 4, crowd 10 -> 11), the same goals met, robot-caused 0. The
+# episodes held facing a wall stayed held: with the nose about 0.14 m from the wall and sonar
+# returns on both front corners, the learner's own turn one way (0.147 rad/s, allowed) and the
+# node's turn away the other (0.5 rad/s) alternated, and the heading never left about
+# -0.3..+0.2 rad, so the view never cleared. Those episodes had ended on a contact with a
+# person without the node.
