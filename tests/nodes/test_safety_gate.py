@@ -189,7 +189,10 @@ class SafetyGate(unittest.TestCase):
                                  ['turning away from the blank view ahead'] * b)
                 self.assertEqual([abs(w) for w in turns], [0.5] * b)
             else:
-                self.assertEqual(reasons[n:n + b], ['bad frame: no valid depth pixel'] * b)
+                # A bad frame each, until the last good one is camera_timeout old.
+                self.assertEqual(reasons[n], 'bad frame: no valid depth pixel')
+                for r in reasons[n:n + b]:
+                    self.assertTrue(r == reasons[n] or r.startswith('no frame for'), reasons)
                 self.assertEqual(turns, [0.0] * b)
             self.assertEqual(reasons[n + b], 'frame of this tick missing')
 
