@@ -33,6 +33,7 @@ ssm:                  # speed and separation monitoring
   back_away_speed: 0.0  # m/s; > 0 lets the robot reverse away from someone closing in
   escape: false       # true: when every speed is refused, the motion that leaves the most room
   turn_away_speed: 0.5  # rad/s; when the command and its turn are refused, turn in place the way that leaves more room, if no one comes closer; 0: stop (study: docs/results/safety_study_default/study.md)
+  turn_away_after: 0.0  # s; > 0: refused this long in a row, the node's turn (kept one way) replaces the learner's own
   lookahead: 0.0      # s; > 0: also refuse a command that, kept this long, meets someone
   robot_length: 0.455 # m, the body box (config/robot.yaml)
   robot_width: 0.381

@@ -242,6 +242,9 @@ TEST(Ssm, ConfigurationIsChecked) {
   EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
   c.turn_away_speed = 3.5;
   EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
+  c = SsmConfig{};
+  c.turn_away_after = -1.0;
+  EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
   EXPECT_NO_THROW(checkSsmConfig(SsmConfig{}));
 }
 
@@ -296,4 +299,50 @@ TEST(Ssm, ABlankViewTurnsOnlyWhereTheSonarLetsIt) {
   EXPECT_EQ(d.command.v, 0.0);
   EXPECT_EQ(d.command.omega, 0.0);
   EXPECT_EQ(d.reason, "stopped for the blank view ahead");
+}
+
+TEST(Ssm, HeldLongEnoughTheNodesTurnReplacesALearnerThatDithers) {
+  // The report seeds' deadlock: someone stands at the front right within the protective
+  // distance, and the policy asks by turns for forward-left and forward-right. Each speed is
+  // refused, each turn in place is allowed, and the robot dithers where it is.
+  const Obstacle standing = person(0.35, -0.33);
+  const Twist2D left{0.122, 0.147}, right{0.122, -0.147};
+  SsmConfig c;
+  SsmMemory memory;
+  for (int k = 0; k < 6; ++k) {
+    const SsmDecision d = decideInTurn(0.5 * k, k % 2 ? right : left, {standing}, c, false, memory);
+    EXPECT_EQ(d.command.omega, k % 2 ? -0.147 : 0.147) << k;  // the learner's own turns
+  }
+  // With turn_away_after 1 s the third refused tick is the node's: its turn, one way, on
+  // every tick after, whichever way the learner asks.
+  c.turn_away_after = 1.0;
+  memory = SsmMemory{};
+  std::vector<double> turns;
+  for (int k = 0; k < 8; ++k) {
+    const SsmDecision d = decideInTurn(0.5 * k, k % 2 ? right : left, {standing}, c, false, memory);
+    EXPECT_EQ(d.command.v, 0.0);
+    turns.push_back(d.command.omega);
+    if (k >= 2) {
+      EXPECT_TRUE(d.turned_away) << k;
+      EXPECT_NE(d.reason.find("(held)"), std::string::npos) << d.reason;
+    }
+  }
+  EXPECT_EQ(turns[0], 0.147);
+  EXPECT_EQ(turns[1], -0.147);
+  for (int k = 3; k < 8; ++k) EXPECT_EQ(turns[k], turns[2]) << k;
+  EXPECT_EQ(std::abs(turns[2]), c.turn_away_speed);
+  // An allowed speed ends the hold: the next refusal starts a new count.
+  const SsmDecision free = decideInTurn(4.0, left, {}, c, false, memory);
+  EXPECT_EQ(free.scale, 1.0);
+  EXPECT_LT(memory.refused_since, 0.0);
+  EXPECT_EQ(decideInTurn(4.5, right, {standing}, c, false, memory).command.omega, -0.147);
+  // The held turn is still refused where it would bring someone closer: then it stops.
+  Obstacle beside = person(0.10, 0.30);
+  beside.kind = ObstacleKind::kUnknown;
+  beside.id = 2;
+  memory = SsmMemory{};
+  memory.refused_since = 0.0;
+  const SsmDecision held = decideInTurn(2.0, left, {standing, beside}, c, false, memory);
+  EXPECT_EQ(held.command.omega, 0.0);
+  EXPECT_EQ(held.command.v, 0.0);
 }

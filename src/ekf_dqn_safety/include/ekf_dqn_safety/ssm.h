@@ -58,6 +58,12 @@ struct SsmConfig {
   // policy repeats its command while its state stays the same, so a robot held beside someone
   // who stands still would otherwise wait there until the episode ends. `escape` replaces it.
   double turn_away_speed = 0.5;
+  // s; > 0 (with turn_away_speed): once every speed of the learner's commands has been
+  // refused this long in a row, the node's turn away replaces the learner's own turn in
+  // place, kept the way it first went, until some speed is allowed again. A policy whose
+  // commands curve left and right by turns would otherwise dither in place beside whoever
+  // refuses its speed, each of its turns allowed and undoing the last.
+  double turn_away_after = 0.0;
   // s; > 0: a command is also refused when keeping it this long (the learner's intent, not
   // braked) would bring someone closer than the protective distance where standing still
   // would not: a walker on course to cross the route is waited for before the robot enters
@@ -68,21 +74,44 @@ struct SsmConfig {
 
 struct SsmDecision {
   Twist2D command;
-  double scale = 1.0;  // of the learner's command (0 when turning in place or backing away)
-  std::string reason;  // "clear", "slowed for person 3", "stopped for sonar return 7", ...
-  int limiting = -1;   // id of the obstacle that limited the command, -1 if none
+  double scale = 1.0;        // of the learner's command (0 when turning in place or backing away)
+  std::string reason;        // "clear", "slowed for person 3", "stopped for sonar return 7", ...
+  int limiting = -1;         // id of the obstacle that limited the command, -1 if none
+  bool turned_away = false;  // the command is the node's own turn (turn_away_speed)
+};
+
+// What one decision needs beyond the command and what is around.
+struct DecideContext {
+  // The camera measured nothing in its view (its depth image has no valid pixel: on the
+  // track, something nearer than the camera can measure fills it): no forward translation is
+  // allowed; the learner's turn, backing away and turning away are judged on the obstacles,
+  // which must then hold every sonar return in the camera's view too.
+  bool blank_ahead = false;
+  // Every speed has been refused for turn_away_after: the node's turn replaces the learner's
+  // own, tried first the way `turn_sign` (+1 left, -1 right, 0 none yet) says.
+  bool held = false;
+  double turn_sign = 0.0;
+};
+
+// Between decisions: since when every speed has been refused, and the node's turn so far.
+struct SsmMemory {
+  double refused_since = -1.0;  // stamp of the first refused decision in a row; -1: none
+  double turn_sign = 0.0;
 };
 
 // Throws std::invalid_argument naming the field when a value is out of range.
 void checkSsmConfig(const SsmConfig& c);
 
-// The decision for the learner's command `wanted` given what is around. `blank_ahead`: the
-// camera measured nothing in its view (its depth image has no valid pixel: on the track,
-// something nearer than the camera can measure fills it), so no forward translation is
-// allowed; the learner's turn, backing away and turning away are judged on `around`, which
-// must then hold every sonar return in the camera's view too.
+// The decision for the learner's command `wanted` given what is around.
+SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, const SsmConfig& c,
+                   const DecideContext& context);
 SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, const SsmConfig& c,
                    bool blank_ahead = false);
+
+// The decision for the command stamped `stamp` (s), with `memory` of the decisions before it
+// (turn_away_after), which it updates.
+SsmDecision decideInTurn(double stamp, const Twist2D& wanted, const std::vector<Obstacle>& around,
+                         const SsmConfig& c, bool blank_ahead, SsmMemory& memory);
 
 // The smallest surface distance between the robot's body and an obstacle while the robot
 // follows `command` for the reaction time and then brakes, and the obstacle walks on at its

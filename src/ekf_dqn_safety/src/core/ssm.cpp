@@ -125,6 +125,7 @@ void checkSsmConfig(const SsmConfig& c) {
   need(c.lookahead >= 0.0 && c.lookahead <= 10.0, "lookahead", "in [0, 10] s");
   need(c.back_away_speed >= 0.0 && c.back_away_speed <= 1.0, "back_away_speed", "in [0, 1] m/s");
   need(c.turn_away_speed >= 0.0 && c.turn_away_speed <= 3.0, "turn_away_speed", "in [0, 3] rad/s");
+  need(c.turn_away_after >= 0.0 && c.turn_away_after <= 60.0, "turn_away_after", "in [0, 60] s");
   need(c.robot_length > 0.0 && c.robot_width > 0.0, "robot_length/robot_width", "> 0 m");
 }
 
@@ -196,12 +197,37 @@ static SsmDecision escapeDecision(const Twist2D& wanted, const std::vector<Obsta
   return d;
 }
 
-SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, const SsmConfig& c,
+SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& around, const SsmConfig& c,
                    bool blank_ahead) {
+  DecideContext context;
+  context.blank_ahead = blank_ahead;
+  return decide(wanted, around, c, context);
+}
+
+SsmDecision decideInTurn(double stamp, const Twist2D& wanted, const std::vector<Obstacle>& around,
+                         const SsmConfig& c, bool blank_ahead, SsmMemory& memory) {
+  DecideContext context;
+  context.blank_ahead = blank_ahead;
+  context.held = c.turn_away_after > 0.0 && memory.refused_since >= 0.0 &&
+                 stamp - memory.refused_since >= c.turn_away_after - 1e-9;
+  context.turn_sign = memory.turn_sign;
+  const SsmDecision d = decide(wanted, around, c, context);
+  if (d.scale > 0.0) {
+    memory = SsmMemory{};
+    return d;
+  }
+  if (memory.refused_since < 0.0) memory.refused_since = stamp;
+  if (d.turned_away) memory.turn_sign = d.command.omega > 0.0 ? 1.0 : -1.0;
+  return d;
+}
+
+SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, const SsmConfig& c,
+                   const DecideContext& context) {
   SsmDecision d;
   d.command = wanted;
   d.reason = "clear";
-  const bool forward_refused = blank_ahead && wanted.v > 0.0;
+  const bool forward_refused = context.blank_ahead && wanted.v > 0.0;
+  const bool take_over = context.held && c.turn_away_speed > 0.0;
   if (seen.empty() && !forward_refused) return d;
   std::vector<Obstacle> around;
   around.reserve(seen.size());
@@ -255,7 +281,7 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
       limiting >= 0 ? obstacleLabel(around[limiting]) : std::string("the blank view ahead");
   if (c.escape)
     return escapeDecision(wanted, around, horizon, d.limiting, from, !forward_refused, c);
-  if (wanted.omega != 0.0 && blocker({0.0, wanted.omega}) < 0) {
+  if (!take_over && wanted.omega != 0.0 && blocker({0.0, wanted.omega}) < 0) {
     d.command = {0.0, wanted.omega};
     d.reason = "turning in place, away from " + from;
     return d;
@@ -277,9 +303,11 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
   if (c.turn_away_speed > 0.0) {
     // Either way, whichever leaves everyone more room, and without the turn's slack: the node
     // repeats its own turn every tick, so a corner may not creep closer to anyone at all.
+    // Held, it keeps the way it went: choosing afresh each tick could swing back and forth.
+    const double first = take_over && context.turn_sign < 0.0 ? -1.0 : 1.0;
     bool found = false;
     double best = 0.0;
-    for (const double omega : {c.turn_away_speed, -c.turn_away_speed}) {
+    for (const double omega : {first * c.turn_away_speed, -first * c.turn_away_speed}) {
       const Twist2D turn{0.0, omega};
       if (blocker(turn, 1e-9) >= 0) continue;
       const double m = margin(turn, around, horizon, c, s);
@@ -288,9 +316,11 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
         best = m;
         d.command = turn;
       }
+      if (take_over && context.turn_sign != 0.0) break;
     }
     if (found) {
-      d.reason = "turning away from " + from;
+      d.reason = "turning away from " + from + (take_over ? " (held)" : "");
+      d.turned_away = true;
       return d;
     }
   }

@@ -62,6 +62,7 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.get("ssm/back_away_speed", o.ssm.back_away_speed);
   p.get("ssm/escape", o.ssm.escape);
   p.get("ssm/turn_away_speed", o.ssm.turn_away_speed);
+  p.get("ssm/turn_away_after", o.ssm.turn_away_after);
   p.get("ssm/lookahead", o.ssm.lookahead);
   p.get("ssm/robot_length", o.ssm.robot_length);
   p.get("ssm/robot_width", o.ssm.robot_width);
@@ -260,6 +261,7 @@ void SafetyRos::onManifest(const ekf_dqn_msgs::MissionStatusConstPtr& m) {
     pose_ = Pose2{};
     last_out_ = Twist2D{};
     last_decision_ = -1.0;
+    memory_ = SsmMemory{};
   }
   gate_.onManifest(m->header.stamp.toNSec(), lists(kRgbTopic) || lists(kDepthTopic),
                    opt_.use_sonar && lists(kSonarTopic));
@@ -340,13 +342,14 @@ void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& g
   geometry_msgs::TwistStamped out = cmd;
   SsmDecision d;
   if (health.braking) {
+    memory_ = SsmMemory{};
     out.twist = geometry_msgs::Twist();
     d.scale = 0.0;
     d.command = {};
     d.reason = health.reason;
   } else {
-    d = ekf_dqn_safety::decide({cmd.twist.linear.x, cmd.twist.angular.z}, around, ssm_,
-                               blank_view_);
+    d = decideInTurn(stamp, {cmd.twist.linear.x, cmd.twist.angular.z}, around, ssm_, blank_view_,
+                     memory_);
     out.twist = geometry_msgs::Twist();
     out.twist.linear.x = d.command.v;
     out.twist.angular.z = d.command.omega;

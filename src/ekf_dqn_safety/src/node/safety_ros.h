@@ -66,13 +66,14 @@ class SafetyRos {
   Perception perception_;
   BrakingPolicy health_;
   PersonTracker tracker_;
-  SsmConfig ssm_;  // opt_.ssm with the reaction time the command period gives
+  SsmConfig ssm_;     // opt_.ssm with the reaction time the command period gives
+  SsmMemory memory_;  // of the decisions so far in this episode (ssm/turn_away_after)
   FramePairer<ImagePtr, ImagePtr> pairer_;
   TickGate<geometry_msgs::TwistStamped> gate_;
   std::vector<PersonPoint> people_, sonar_;  // of the newest frame / scan
   double people_stamp_ = -1.0, sonar_stamp_ = -1.0;
   bool blank_view_ = false;  // the newest frame measured nothing (blank_depth "sonar")
-  Pose2 pose_;  // dead reckoning from the commands this node let through
+  Pose2 pose_;               // dead reckoning from the commands this node let through
   double last_decision_ = -1.0;
   Twist2D last_out_;
   float last_p_ = 0.0f, last_ms_ = 0.0f;
