@@ -20,6 +20,9 @@ locator: near_small
 scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
 policies:
   - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [100, 101, 102, 103, 104]}
-# Result (docs/results/safety_study_default/study.md): rejected, turn_away_after stays 0.
-# 27 timeouts against 20 (distracted 3 -> 8, crowd 10 -> 12; crossing_social 88 -> 90 %
-# success), the same goals met, robot-caused 0, all contacts with distracted walkers 32 -> 29.
+# First version: 27 timeouts against 20 (distracted 3 -> 8, crowd 10 -> 12; crossing_social
+# 88 -> 90 % success), the same goals met, robot-caused 0, all contacts with distracted walkers
+# 32 -> 29. In its timeouts 19 % of the ticks were "stopped for person": held, the node could
+# turn neither way without slack, and the learner's own turn, which its slack allowed, was not
+# taken either. The second version (the code now, and the results in docs/) keeps the
+# learner's turn there; the rule is the same.

@@ -336,13 +336,19 @@ TEST(Ssm, HeldLongEnoughTheNodesTurnReplacesALearnerThatDithers) {
   EXPECT_EQ(free.scale, 1.0);
   EXPECT_LT(memory.refused_since, 0.0);
   EXPECT_EQ(decideInTurn(4.5, right, {standing}, c, false, memory).command.omega, -0.147);
-  // The held turn is still refused where it would bring someone closer: then it stops.
+  // The node's turn has no slack, the learner's has: with a return close on the left too,
+  // the node may turn neither way, and the hold keeps the learner's turn rather than stand.
   Obstacle beside = person(0.10, 0.30);
   beside.kind = ObstacleKind::kUnknown;
   beside.id = 2;
   memory = SsmMemory{};
   memory.refused_since = 0.0;
   const SsmDecision held = decideInTurn(2.0, left, {standing, beside}, c, false, memory);
-  EXPECT_EQ(held.command.omega, 0.0);
+  EXPECT_EQ(held.command.omega, left.omega);
   EXPECT_EQ(held.command.v, 0.0);
+  EXPECT_FALSE(held.turned_away);
+  // Without a turn of the learner's it stands.
+  const SsmDecision still = decideInTurn(2.5, kForward, {standing, beside}, c, false, memory);
+  EXPECT_EQ(still.command.omega, 0.0);
+  EXPECT_EQ(still.command.v, 0.0);
 }

@@ -281,11 +281,13 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
       limiting >= 0 ? obstacleLabel(around[limiting]) : std::string("the blank view ahead");
   if (c.escape)
     return escapeDecision(wanted, around, horizon, d.limiting, from, !forward_refused, c);
-  if (!take_over && wanted.omega != 0.0 && blocker({0.0, wanted.omega}) < 0) {
+  const bool own_turn = wanted.omega != 0.0 && blocker({0.0, wanted.omega}) < 0;
+  auto turnInPlace = [&]() {
     d.command = {0.0, wanted.omega};
     d.reason = "turning in place, away from " + from;
     return d;
-  }
+  };
+  if (own_turn && !take_over) return turnInPlace();
   if (c.back_away_speed > 0.0 && limiting >= 0) {
     const Twist2D back{-c.back_away_speed, 0.0};
     // Worth it when it leaves more room at the instant they would come closest.
@@ -324,6 +326,8 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
       return d;
     }
   }
+  // Held, but the node's own turn is refused either way: the learner's, if it is allowed.
+  if (own_turn) return turnInPlace();
   d.command = {};
   d.reason = "stopped for " + from;
   return d;
