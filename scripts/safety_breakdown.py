@@ -11,7 +11,8 @@ It answers "why did the robot time out with the node on": ticks stopped for a pe
 stands beside the route read differently from ticks stopped for sonar returns off a wall.
 A second table says, for every episode that ended on a person, where that person was at the
 touch (ground truth, logged for metrics: in front within the camera's half field of view,
-beside, behind) and what the node did in the tick before.
+beside, behind) and what the node did in the tick before. Given several runs, a third counts
+the outcomes run by run.
 """
 import argparse
 import collections
@@ -99,6 +100,18 @@ def contact_table(episodes):
     return '\n'.join(lines)
 
 
+def run_table(per_run):
+    """Outcomes run by run (one policy seed each in a suite cell): whether a few policies
+    make most of a cell's timeouts."""
+    kinds = sorted(set(OUTCOMES.values()))
+    lines = ['| run | episodes | ' + ' | '.join(kinds) + ' |', '|---|---|' + '---|' * len(kinds)]
+    for run_dir, episodes in per_run:
+        counts = collections.Counter(e['outcome'] for e in episodes)
+        lines.append('| %s | %d | %s |' % (run_dir.rstrip('/'), len(episodes),
+                                           ' | '.join(str(counts[k]) for k in kinds)))
+    return '\n'.join(lines)
+
+
 def table(episodes):
     by_outcome = collections.defaultdict(list)
     for e in episodes:
@@ -121,17 +134,22 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('run_dirs', nargs='+')
     args = parser.parse_args(argv)
-    episodes = []
+    episodes, per_run = [], []
     for run_dir in args.run_dirs:
         bag = os.path.join(run_dir, 'run.bag')
         if not os.path.isfile(bag):
             print('safety_breakdown: no run.bag in %s' % run_dir, file=sys.stderr)
             return 1
-        episodes += episodes_of(bag)
+        these = episodes_of(bag)
+        episodes += these
+        per_run.append((run_dir, these))
     print(table(episodes))
     if any(e['contact'] for e in episodes):
         print()
         print(contact_table(episodes))
+    if len(per_run) > 1:
+        print()
+        print(run_table(per_run))
     return 0
 
 

@@ -26,3 +26,7 @@ policies:
 # turn neither way without slack, and the learner's own turn, which its slack allowed, was not
 # taken either. The second version (the code now, and the results in docs/) keeps the
 # learner's turn there; the rule is the same.
+# Result of the second version (docs/results/safety_study_default/study.md): rejected,
+# turn_away_after stays 0. 23 timeouts against 20 (crossing_social 5 -> 6, crowd 10 -> 12,
+# distracted 3 -> 3), the same goals met, robot-caused 0; success with distracted walkers
+# 30 -> 32 %, crowd 80 -> 76 %.
