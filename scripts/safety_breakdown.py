@@ -28,6 +28,9 @@ from ekf_dqn_experiments.records import yaw_of  # noqa: E402
 
 OUTCOMES = {1: 'success', 2: 'wall collision', 3: 'person contact', 4: 'timeout'}
 HALF_FOV_DEG = 28.5  # config/sensors.yaml's camera, 57 degrees
+# Episodes whose fail-safe stopped the robot this many ticks or more (5 s in the default
+# task): held, not slowed for a moment.
+FAIL_SAFE_HELD = 10
 
 
 def sector(bearing_deg):
@@ -117,15 +120,18 @@ def table(episodes):
     for e in episodes:
         by_outcome[e['outcome']].append(e['ticks'])
     categories = sorted({c for e in episodes for c in e['ticks']})
-    lines = ['| outcome | episodes | ticks | ' + ' | '.join(categories) + ' |',
-             '|---|---|---|' + '---|' * len(categories)]
+    lines = ['| outcome | episodes | ticks | held fail-safe >= %d ticks | ' % FAIL_SAFE_HELD
+             + ' | '.join(categories) + ' |',
+             '|---|---|---|---|' + '---|' * len(categories)]
     for outcome in sorted(by_outcome):
         total = collections.Counter()
+        held = 0
         for ticks in by_outcome[outcome]:
             total.update(ticks)
+            held += sum(n for c, n in ticks.items() if c.startswith('fail-safe')) >= FAIL_SAFE_HELD
         n = sum(total.values()) or 1
-        lines.append('| %s | %d | %d | %s |' % (
-            outcome, len(by_outcome[outcome]), sum(total.values()),
+        lines.append('| %s | %d | %d | %d | %s |' % (
+            outcome, len(by_outcome[outcome]), sum(total.values()), held,
             ' | '.join('%.0f %%' % (100.0 * total[c] / n) for c in categories)))
     return '\n'.join(lines)
 

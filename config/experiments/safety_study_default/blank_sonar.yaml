@@ -4,7 +4,7 @@
 # gets frames with no valid depth pixel. The node has treated those as bad frames and braked
 # (the fail-safe), and a braked robot cannot turn away, so it stays facing the wall until the
 # episode times out: in the report seeds' suite (runs of config/experiments/safety_suite.yaml)
-# 8 of the 43 timeouts with the node held such a stop for 12-99 ticks (3 of 12 in
+# 8 of the 43 timeouts with the node held such a stop for 10 ticks or more (3 of 12 in
 # crossing_social, 2 of 3 for the people-trained policy with distracted walkers), and on these
 # study seeds 3 of the 20. With "sonar" such a frame is a camera that works and sees nothing
 # it can measure: no forward motion is allowed, and the learner's turn, backing away and the
