@@ -20,3 +20,7 @@ locator: near_small
 scenarios: [crossing_blind, crossing_social, crossing_distracted, dart_out, standing, crowd]
 policies:
   - {name: track, label: trained on the empty track, algo: ekf_dqn_p1, seeds: [100, 101, 102, 103, 104]}
+# Result (docs/results/safety_study_default/study.md): rejected, slack stays 0.02. 37 timeouts
+# against 20; success with distracted walkers 30 -> 8 % (14 timeouts: that goal lost),
+# crossing_social 88 -> 92 %, crowd 80 -> 70 %; robot-caused 0. The learner's turns need the
+# slack to get out from beside walkers and walls.
