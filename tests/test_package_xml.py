@@ -2,15 +2,16 @@
 rosdep and an installed workspace have them (a missing one only showed when a test ran)."""
 import os
 import re
+import sys
 import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 # Python modules that are not ROS packages of their own name.
 MODULE_PACKAGE = {'ekf_dqn_learning_ros': 'ekf_dqn_learning', 'yaml': 'python3-yaml',
                   'numpy': 'python3-numpy', 'scipy': 'python3-scipy'}
-STDLIB_OR_LOCAL = {'collections', 'csv', 'functools', 'json', 'math', 'os', 'random', 'shutil',
-                   'signal', 'subprocess', 'sys', 'tempfile', 'threading', 'time', 'unittest',
-                   'bag_replay', 'learner_process', 'lockstep_driver', 'stack_process'}
+# The standard library needs no declaration; nor do the test nodes' own helper modules.
+STDLIB_OR_LOCAL = set(sys.stdlib_module_names) | {
+    'bag_replay', 'learner_process', 'lockstep_driver', 'stack_process'}
 
 
 def declared():
