@@ -12,13 +12,15 @@ stands beside the route read differently from ticks stopped for sonar returns of
 A second table says, for every episode that ended on a person, where that person was at the
 touch (ground truth, logged for metrics: in front within the camera's half field of view,
 beside, behind) and what the node did in the tick before. Given several runs, a third counts
-the outcomes run by run.
+the outcomes run by run, with the median of how close each run came to anyone.
 """
 import argparse
 import collections
+import csv
 import math
 import os
 import re
+import statistics
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -103,15 +105,29 @@ def contact_table(episodes):
     return '\n'.join(lines)
 
 
+def median_min_separation(run_dir):
+    """The median over a run's evaluation episodes of the closest it came to anyone (m,
+    eval_episodes.csv), or None without that file."""
+    path = os.path.join(run_dir, 'eval_episodes.csv')
+    if not os.path.isfile(path):
+        return None
+    with open(path) as stream:
+        values = [float(r['min_person_separation']) for r in csv.DictReader(stream)]
+    return statistics.median(values) if values else None
+
+
 def run_table(per_run):
     """Outcomes run by run (one policy seed each in a suite cell): whether a few policies
-    make most of a cell's timeouts."""
+    make most of a cell's timeouts, and how close each passes people."""
     kinds = sorted(set(OUTCOMES.values()))
-    lines = ['| run | episodes | ' + ' | '.join(kinds) + ' |', '|---|---|' + '---|' * len(kinds)]
+    lines = ['| run | episodes | ' + ' | '.join(kinds) + ' | median min. separation (m) |',
+             '|---|---|' + '---|' * len(kinds) + '---|']
     for run_dir, episodes in per_run:
         counts = collections.Counter(e['outcome'] for e in episodes)
-        lines.append('| %s | %d | %s |' % (run_dir.rstrip('/'), len(episodes),
-                                           ' | '.join(str(counts[k]) for k in kinds)))
+        median = median_min_separation(run_dir)
+        lines.append('| %s | %d | %s | %s |' % (
+            run_dir.rstrip('/'), len(episodes), ' | '.join(str(counts[k]) for k in kinds),
+            '-' if median is None else '%.2f' % median))
     return '\n'.join(lines)
 
 
