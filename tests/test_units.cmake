@@ -44,7 +44,8 @@ add_pytest_unit(install_smoke 16 tests/install_smoke_test.py)
 
 # The system tests that take longest (name:seconds, as above); the rest cost little.
 foreach(entry learner_runs:70 learner_inputs:12 learner_failure:34 demo_topics:27
-    ekf_bag_mounting:26 ekf_bag:14 ekf_bag_datum:13 safety_camera_stop:13 safety_stack:11)
+    ekf_bag_mounting:26 ekf_bag:14 ekf_bag_datum:13 safety_camera_stop:13
+    safety_camera_stop_sonar:13 safety_stack:11)
   string(REPLACE ":" ";" entry ${entry})
   list(GET entry 0 test)
   list(GET entry 1 cost)

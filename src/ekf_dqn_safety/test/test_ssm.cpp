@@ -282,10 +282,14 @@ TEST(Ssm, ABlankViewRefusesDrivingOnButLetsTheRobotTurnAway) {
   EXPECT_EQ(stop.command.v, 0.0);
   EXPECT_EQ(stop.command.omega, 0.0);
   EXPECT_EQ(stop.reason, "stopped for the blank view ahead");
-  // escape never drives on into it either.
+  // escape never drives on into it either, not even from someone closing in from behind,
+  // whom driving on would leave more room (and who does not slow a forward command).
   c.escape = true;
+  const Obstacle chaser = person(-0.45, 0.0, 0.4, 0.0);
+  EXPECT_EQ(decide(kForward, {chaser}, c).scale, 1.0);
   EXPECT_EQ(decide(kForward, {}, c, true).command.v, 0.0);
   EXPECT_EQ(decide(kForward, {wall}, c, true).command.v, 0.0);
+  EXPECT_EQ(decide(kForward, {chaser}, c, true).command.v, 0.0);
 }
 
 TEST(Ssm, ABlankViewTurnsOnlyWhereTheSonarLetsIt) {
@@ -331,6 +335,15 @@ TEST(Ssm, HeldLongEnoughTheNodesTurnReplacesALearnerThatDithers) {
   EXPECT_EQ(turns[1], -0.147);
   for (int k = 3; k < 8; ++k) EXPECT_EQ(turns[k], turns[2]) << k;
   EXPECT_EQ(std::abs(turns[2]), c.turn_away_speed);
+  // Kept one way: for this walker at the front right both turns are allowed and turning right
+  // leaves more room, which a fresh choice takes; held after turning left, it keeps left.
+  const Obstacle walker = person(0.32, -0.45, 1.0, 1.0);
+  SsmMemory fresh;
+  EXPECT_EQ(decideInTurn(0.0, kForward, {walker}, c, false, fresh).command.omega, -0.5);
+  SsmMemory kept;
+  kept.refused_since = 0.0;
+  kept.turn_sign = 1.0;
+  EXPECT_EQ(decideInTurn(2.0, kForward, {walker}, c, false, kept).command.omega, 0.5);
   // An allowed speed ends the hold: the next refusal starts a new count.
   const SsmDecision free = decideInTurn(4.0, left, {}, c, false, memory);
   EXPECT_EQ(free.scale, 1.0);

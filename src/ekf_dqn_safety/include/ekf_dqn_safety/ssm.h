@@ -61,7 +61,8 @@ struct SsmConfig {
   // s; > 0 (with turn_away_speed): once every speed of the learner's commands has been
   // refused this long in a row, the node's turn away replaces the learner's own turn in
   // place, kept the way it first went, until some speed is allowed again (where neither way
-  // of the node's turn is allowed, the learner's own turn still is). A policy whose
+  // of the node's turn is allowed, the learner's own turn still is; `escape` replaces all
+  // of this). A policy whose
   // commands curve left and right by turns would otherwise dither in place beside whoever
   // refuses its speed, each of its turns allowed and undoing the last.
   double turn_away_after = 0.0;

@@ -74,6 +74,8 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.rejectUnknown();
   if (!(o.frame_wait > 0)) p.fail("frame_wait", "> 0");
   if (o.blank_depth != "brake" && o.blank_depth != "sonar") p.fail("blank_depth", "brake or sonar");
+  if (o.blank_depth == "sonar" && !o.use_sonar)
+    p.fail("blank_depth", "brake when use_sonar is false");
   const PerceptionOptions& v = o.perception;
   if (v.threads < 1) p.fail("threads", ">= 1");
   const bool network = v.backend == "near" || v.backend == "columns";
@@ -327,7 +329,12 @@ void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& g
   static const std::vector<PersonPoint> none;
   const auto& people = std::abs(people_stamp_ - stamp) < 1e-6 ? people_ : none;
   std::vector<PersonPoint> unlabelled, in_view;
-  if (std::abs(sonar_stamp_ - stamp) < 1e-6) {
+  const bool scan_now = std::abs(sonar_stamp_ - stamp) < 1e-6;
+  if (blank_view_ && !scan_now && !health.braking) {
+    // Nothing but this instant's scan can vet a turn the camera cannot see.
+    health = {true, "blank view without this tick's sonar scan"};
+  }
+  if (scan_now) {
     const double half = opt_.perception.hfov_deg * M_PI / 360.0;
     for (const auto& p : sonar_) {
       const double depth = p.x - opt_.perception.mount_x;

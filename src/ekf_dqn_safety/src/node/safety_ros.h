@@ -35,7 +35,8 @@ struct NodeOptions {
   BrakingConfig braking;                    // fail-safe: frames that stop coming or cannot be read
   // A frame with no valid depth pixel: "brake" treats it as a bad frame (the fail-safe);
   // "sonar" as a camera that sees nothing it can measure: no driving on, the rest judged on
-  // the sonar ring, every return in the camera's view counted as unlabelled.
+  // the sonar ring, every return in the camera's view counted as unlabelled (and, without
+  // this tick's scan, brake).
   std::string blank_depth = "brake";
   SsmConfig ssm;
   bool reaction_from_commands = true;  // ssm/reaction_time 0: the command period
