@@ -24,3 +24,11 @@ policies:
   - {name: distracted, label: trained on crossing_distracted with the safety node on,
      algo: ekf_dqn_p1, seeds: [100, 101], eval_episodes: 25, scenario: crossing_distracted,
      safety: true}
+# Result (docs/results/safety_study_policies/safety_suite.md): by the rule's letter "yes" (no
+# scenario loses success with the node, robot-caused 0), but the distracted-trained policy
+# barely learned: 4.0 and 3.3 % training success, 30 and 45 % greedy on its own world, 160 of
+# 300 episodes timed out with the node. The rule asked nothing of a policy's own success, so
+# its "yes" answers nothing useful, and the suite keeps its policies. The social-trained
+# policies of these seeds gain with the node in every scenario (distracted walkers 4 -> 50 %):
+# without it they collide, where the report seeds' ones (66.7 / 72.0 % training success) drive
+# well without it and lose 26 points with it among distracted walkers.
