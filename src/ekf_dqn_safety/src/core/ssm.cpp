@@ -281,13 +281,13 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
       limiting >= 0 ? obstacleLabel(around[limiting]) : std::string("the blank view ahead");
   if (c.escape)
     return escapeDecision(wanted, around, horizon, d.limiting, from, !forward_refused, c);
-  const bool own_turn = wanted.omega != 0.0 && blocker({0.0, wanted.omega}) < 0;
+  auto ownTurnAllowed = [&]() { return wanted.omega != 0.0 && blocker({0.0, wanted.omega}) < 0; };
   auto turnInPlace = [&]() {
     d.command = {0.0, wanted.omega};
     d.reason = "turning in place, away from " + from;
     return d;
   };
-  if (own_turn && !take_over) return turnInPlace();
+  if (!take_over && ownTurnAllowed()) return turnInPlace();
   if (c.back_away_speed > 0.0 && limiting >= 0) {
     const Twist2D back{-c.back_away_speed, 0.0};
     // Worth it when it leaves more room at the instant they would come closest.
@@ -327,7 +327,7 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
     }
   }
   // Held, but the node's own turn is refused either way: the learner's, if it is allowed.
-  if (own_turn) return turnInPlace();
+  if (take_over && ownTurnAllowed()) return turnInPlace();
   d.command = {};
   d.reason = "stopped for " + from;
   return d;

@@ -74,8 +74,8 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.rejectUnknown();
   if (!(o.frame_wait > 0)) p.fail("frame_wait", "> 0");
   if (o.blank_depth != "brake" && o.blank_depth != "sonar") p.fail("blank_depth", "brake or sonar");
-  if (o.blank_depth == "sonar" && !o.use_sonar)
-    p.fail("blank_depth", "brake when use_sonar is false");
+  o.blank_depth_sonar = o.blank_depth == "sonar";
+  if (o.blank_depth_sonar && !o.use_sonar) p.fail("blank_depth", "brake when use_sonar is false");
   const PerceptionOptions& v = o.perception;
   if (v.threads < 1) p.fail("threads", ">= 1");
   const bool network = v.backend == "near" || v.backend == "columns";
@@ -204,7 +204,7 @@ void SafetyRos::locate(const ImagePtr& rgb, const ImagePtr& depth) {
   Decision d;
   const auto problem = perception_.frameProblem(f);
   people_.clear();
-  blank_view_ = problem && *problem == kBlankDepth && opt_.blank_depth == "sonar";
+  blank_view_ = problem && *problem == kBlankDepth && opt_.blank_depth_sonar;
   if (blank_view_) {
     // The camera works and sees nothing it can measure: nothing for the locator, and the
     // decision knows the view is blank.

@@ -38,6 +38,7 @@ struct NodeOptions {
   // the sonar ring, every return in the camera's view counted as unlabelled (and, without
   // this tick's scan, brake).
   std::string blank_depth = "brake";
+  bool blank_depth_sonar = false;  // blank_depth == "sonar", read once
   SsmConfig ssm;
   bool reaction_from_commands = true;  // ssm/reaction_time 0: the command period
   TrackerConfig tracker;
