@@ -58,10 +58,8 @@ def node_args(suite):
     if suite.safety_params_path():
         args.append('safety_params:=%s' % suite.safety_params_path())
     if suite.locator:
-        model = os.path.join(ROOT, 'src', 'ekf_dqn_safety', 'models',
-                             ss.LOCATOR_MODELS[suite.locator])
-        args += ['safety_locator:=%s' % ss.NODE_LOCATOR.get(suite.locator, suite.locator),
-                 'safety_model:=%s' % model]
+        locator, model = ss.network_backends(ROOT)[suite.locator]
+        args += ['safety_locator:=%s' % locator, 'safety_model:=%s' % model]
     return args
 
 

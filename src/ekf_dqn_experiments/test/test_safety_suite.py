@@ -177,3 +177,11 @@ def test_an_evaluation_counts_as_done_only_for_the_network_it_drove(tmp_path):
         {'episodes': 3, 'policy': {'checkpoint': 'selected.pt', 'episodes_done': 140}}))
     assert ss.eval_complete(str(run), 3, '/runs/p/checkpoints/selected.pt')
     assert not ss.eval_complete(str(run), 3, '/runs/p/checkpoints/final.pt')
+
+
+def test_every_network_backend_names_a_node_locator_and_a_model_that_is_there():
+    backends = ss.network_backends(ROOT)
+    assert {'near', 'near_small', 'columns'} <= set(backends)
+    for name, (locator, model) in backends.items():
+        assert locator in ('near', 'columns'), name
+        assert os.path.isfile(model), model

@@ -13,16 +13,17 @@ import subprocess
 import threading
 import time
 
+import yaml
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..',
                                     '..'))
 
 
 MODELS = os.path.join(ROOT, 'src', 'ekf_dqn_safety', 'models')
-# The node's ~locator and the model each network backend reads (near_small: the near
-# locator with the truncated classifier); the box detectors' graphs come from safety.launch.
-LOCATOR_OF = {'near_small': 'near'}
-MODEL_OF = {'near': 'person_near.yaml', 'near_small': 'person_near_small/person_near.yaml',
-            'columns': 'person_columns.yaml'}
+# The node's ~locator and the model of each network backend; the box detectors (hog, ssd)
+# run their own locator and take their graphs from safety.launch.
+with open(os.path.join(MODELS, 'network_backends.yaml')) as _backends:
+    NETWORK_BACKENDS = yaml.safe_load(_backends)
 
 
 def run_graph(port, locator, ticks):
@@ -31,8 +32,10 @@ def run_graph(port, locator, ticks):
     safety = locator is not None
     args = ['safety:=%s' % str(safety).lower()]
     if safety:
-        args += ['safety_locator:=' + LOCATOR_OF.get(locator, locator),
-                 'safety_model:=' + os.path.join(MODELS, MODEL_OF.get(locator, MODEL_OF['near']))]
+        backend = NETWORK_BACKENDS.get(locator, {'locator': locator,
+                                                 'model': NETWORK_BACKENDS['near']['model']})
+        args += ['safety_locator:=' + backend['locator'],
+                 'safety_model:=' + os.path.join(MODELS, backend['model'])]
     launch = subprocess.Popen(
         ['roslaunch', '-p', str(port), '--skip-log-check',
          os.path.join(ROOT, 'launch', 'navigation.launch'), 'learner:=false', 'ekf:=false',

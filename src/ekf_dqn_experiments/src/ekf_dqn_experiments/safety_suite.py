@@ -29,12 +29,9 @@ SETTING_TITLES = {'safety_off': 'safety node off', 'safety_on': 'safety node on'
 _SCENARIO_KEYS = {'description', 'world', 'people', 'people_yield', 'eval_seed', 'episodes'}
 _SUITE_KEYS = {'description', 'runs_root', 'results', 'scenarios', 'policies', 'shared_root',
                'safety_params', 'locator'}
-# The perception backends the suite can evaluate, and the model each one loads (ssd and hog
-# see real people; a suite of capsule people has no use for them). near_small is the near
-# locator with the truncated classifier.
-LOCATOR_MODELS = {'near': 'person_near.yaml', 'near_small': 'person_near_small/person_near.yaml',
-                  'columns': 'person_columns.yaml'}
-NODE_LOCATOR = {'near_small': 'near'}  # the node's ~locator where it is not the suite's name
+# The perception backends the suite can evaluate are the network ones (ssd and hog see real
+# people; a suite of capsule people has no use for them), listed with their models here.
+BACKENDS_FILE = os.path.join('src', 'ekf_dqn_safety', 'models', 'network_backends.yaml')
 _POLICY_KEYS = {'name', 'label', 'algo', 'seeds', 'episodes', 'scenario', 'safety',
                 'eval_episodes'}
 
@@ -146,6 +143,15 @@ def load_scenario(path, root):
                     episodes=_int(data, 'episodes', path, 10, 1))
 
 
+def network_backends(root):
+    """{backend name: (the node's ~locator, absolute model path)} from BACKENDS_FILE."""
+    path = os.path.join(root, BACKENDS_FILE)
+    data = read_yaml_mapping(path, 'safety network backends')
+    models = os.path.dirname(path)
+    return {str(name): (str(entry['locator']), os.path.join(models, str(entry['model'])))
+            for name, entry in data.items()}
+
+
 def load_suite(path, root):
     """Parse and check a suite; scenarios are config/scenarios/<name>.yaml under `root`."""
     data = read_yaml_mapping(path, 'safety suite')
@@ -162,8 +168,9 @@ def load_suite(path, root):
                           'safety_node.yaml format)', key='safety_params')
     suite.safety_params = params
     locator = data.get('locator', '')
-    if locator and locator not in LOCATOR_MODELS:
-        raise ConfigError(path, 'must be one of %s' % sorted(LOCATOR_MODELS), key='locator')
+    if locator and locator not in network_backends(root):
+        raise ConfigError(path, 'must be one of %s' % sorted(network_backends(root)),
+                          key='locator')
     suite.locator = locator
     names = data.get('scenarios')
     if not isinstance(names, list) or not names or len(set(map(str, names))) != len(names):
