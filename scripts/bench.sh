@@ -47,6 +47,9 @@ section "learner step without ROS (act + observe, one batch-64 update)"
   /usr/bin/python3 -m ekf_dqn_learning.bench --config ../../../config/learner/ekf_dqn_p1.yaml) ||
   status=1
 
+section "the same learner step pinned to one CPU, the other idle vs spinning (how much the two CPUs share)"
+/usr/bin/python3 scripts/bench_cpu_sharing.py || status=1
+
 episodes="${BENCH_EPISODES:-150}"
 section "training run through the full ROS stack, EKF-DQN(p=1), $episodes episodes (target <= 180 s for 150)"
 /usr/bin/python3 scripts/bench_training.py --episodes "$episodes" || status=1
