@@ -148,8 +148,12 @@ def network_backends(root):
     path = os.path.join(root, BACKENDS_FILE)
     data = read_yaml_mapping(path, 'safety network backends')
     models = os.path.dirname(path)
-    return {str(name): (str(entry['locator']), os.path.join(models, str(entry['model'])))
-            for name, entry in data.items()}
+    backends = {}
+    for name, entry in data.items():
+        if not isinstance(entry, dict) or set(entry) != {'locator', 'model'}:
+            raise ConfigError(path, 'needs exactly the keys locator and model', key=str(name))
+        backends[str(name)] = (str(entry['locator']), os.path.join(models, str(entry['model'])))
+    return backends
 
 
 def load_suite(path, root):
@@ -168,9 +172,10 @@ def load_suite(path, root):
                           'safety_node.yaml format)', key='safety_params')
     suite.safety_params = params
     locator = data.get('locator', '')
-    if locator and locator not in network_backends(root):
-        raise ConfigError(path, 'must be one of %s' % sorted(network_backends(root)),
-                          key='locator')
+    if locator:
+        backends = network_backends(root)
+        if locator not in backends:
+            raise ConfigError(path, 'must be one of %s' % sorted(backends), key='locator')
     suite.locator = locator
     names = data.get('scenarios')
     if not isinstance(names, list) or not names or len(set(map(str, names))) != len(names):

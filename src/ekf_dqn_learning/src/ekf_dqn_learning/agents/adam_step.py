@@ -11,19 +11,22 @@ import math
 import torch
 
 
+def _check_group(group):
+    for key, plain in (('amsgrad', False), ('weight_decay', 0), ('maximize', False),
+                       ('capturable', False), ('differentiable', False)):
+        if group.get(key, plain) != plain:
+            raise ValueError('AdamStep does not implement Adam(%s=%r)' % (key, group[key]))
+    if group.get('foreach') or group.get('fused'):
+        raise ValueError('AdamStep replicates the single-tensor Adam only')
+
+
 class AdamStep:
 
     def __init__(self, optimizer, param):
         groups = optimizer.param_groups
         if len(groups) != 1 or len(groups[0]['params']) != 1 or groups[0]['params'][0] is not param:
             raise ValueError('AdamStep steps an Adam over exactly one parameter')
-        group = groups[0]
-        for key, plain in (('amsgrad', False), ('weight_decay', 0), ('maximize', False),
-                           ('capturable', False), ('differentiable', False)):
-            if group.get(key, plain) != plain:
-                raise ValueError('AdamStep does not implement Adam(%s=%r)' % (key, group[key]))
-        if group.get('foreach') or group.get('fused'):
-            raise ValueError('AdamStep replicates the single-tensor Adam only')
+        _check_group(groups[0])
         self.optimizer = optimizer
         self.param = param
         self._denom = torch.empty_like(param)
@@ -36,6 +39,7 @@ class AdamStep:
         # Read each step: optimizer.load_state_dict() replaces the group (a resume's lr is the
         # checkpoint's).
         group = self.optimizer.param_groups[0]
+        _check_group(group)
         beta1, beta2 = group['betas']
         grad = self.param.grad
         exp_avg, exp_avg_sq = state['exp_avg'], state['exp_avg_sq']

@@ -132,12 +132,15 @@ class DQNAgent(Agent):
         return self._q_values_of(self._online_ops, state)
 
     def greedy_q_values(self, state):
-        return self._q_values_of(
-            self._online_ops if self._average_ops is None else self._average_ops, state)
+        return self._q_values_of(self._greedy_ops, state)
 
     @property
     def _greedy_network(self):
         return self.online if self.average is None else self.average
+
+    @property
+    def _greedy_ops(self):
+        return self._online_ops if self._average_ops is None else self._average_ops
 
     def _q_values_of(self, network_ops, state):
         _flush_denormals()

@@ -1,8 +1,8 @@
 """QNetwork's Linear/ReLU stack run by hand: its forward pass, and the backward pass that
 autograd would run, as the same ATen calls in the same order.
 
-Why: on the paper's 200-200 MLP with batch 64 the products take about 0.75 ms an update and
-the Python modules and the autograd engine around them a further quarter of that. Calling
+Why: on the paper's 200-200 MLP with batch 64 the products take about 0.6 ms an update, and
+nn.Module, the autograd engine and the optimizer's wrapper added about 0.25 ms. Calling
 the ops directly removes that overhead and leaves every bit of the result as it was: the
 same kernels get the same operands with the same layouts (test_linear_stack.py checks it
 against nn.Module, loss.backward() and torch.optim.Adam).
@@ -15,16 +15,18 @@ _aten = torch.ops.aten
 
 
 class LinearStack:
-    """Views of a QNetwork's weights (transposed as nn.Linear passes them to addmm) and
-    biases. Views, so loading a state dict into the module is seen here."""
+    """A QNetwork's Linear layers: their parameters, and the weights' transposed views that
+    nn.Linear passes to addmm, made once (a view per call cost ~3 % of a step). Loading a
+    state dict into the module copies in place, so it is seen; re-seating a parameter's .data
+    (flatten_parameters()) must come before, and backward() refuses views it left stale."""
 
     def __init__(self, network):
-        linears = [m for m in network.layers if isinstance(m, nn.Linear)]
-        relus = [m for m in network.layers if isinstance(m, nn.ReLU)]
-        if len(relus) != len(linears) - 1 or len(network.layers) != 2 * len(linears) - 1:
+        layers = list(network.layers)
+        if len(layers) % 2 != 1 or not all(
+                isinstance(m, nn.Linear if i % 2 == 0 else nn.ReLU) for i, m in enumerate(layers)):
             raise ValueError('LinearStack expects Linear (ReLU Linear)* layers')
-        self.weights = [m.weight for m in linears]
-        self.biases = [m.bias for m in linears]
+        self.weights = [m.weight for m in layers[::2]]
+        self.biases = [m.bias for m in layers[::2]]
         self._weights_t = [w.t() for w in self.weights]
 
     def forward(self, inputs, activations=None):
@@ -49,6 +51,8 @@ class LinearStack:
         batch (sum_to), the input's grad @ W, then ReLU's threshold_backward on its output;
         each is accumulated into a .grad the caller zeroed, as AccumulateGrad does.
         """
+        if any(w.data_ptr() != w_t.data_ptr() for w, w_t in zip(self.weights, self._weights_t)):
+            raise RuntimeError('a weight was re-seated after its LinearStack was made')
         with torch.no_grad():
             grad = grad_output
             layer_inputs = [inputs] + activations

@@ -4,6 +4,8 @@ the hand-run backward pass of linear_stack.py."""
 
 import torch
 
+# The kernels F.mse_loss / F.smooth_l1_loss end in, called directly: their Python wrappers
+# only broadcast (the shapes here already match) and map 'mean' to at::Reduction::Mean.
 _aten = torch.ops.aten
 _MEAN = 1  # at::Reduction::Mean
 
