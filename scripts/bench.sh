@@ -47,6 +47,9 @@ section "learner step without ROS (act + observe, one batch-64 update)"
   /usr/bin/python3 -m ekf_dqn_learning.bench --config ../../../config/learner/ekf_dqn_p1.yaml) ||
   status=1
 
+section "the learner's update as it runs vs the same ops in TorchScript (what a learner without Python would gain)"
+/usr/bin/python3 scripts/bench_update_torchscript.py || status=1
+
 section "the same learner step pinned to one CPU, the other idle vs spinning (how much the two CPUs share)"
 /usr/bin/python3 scripts/bench_cpu_sharing.py || status=1
 
