@@ -1,6 +1,7 @@
 import pytest
 
 from ekf_dqn_learning.config import resolve
+from ekf_dqn_learning.errors import ConfigError, ObservationError
 from ekf_dqn_learning.observation import MissionState
 from ekf_dqn_learning.reward import RewardFunction
 
@@ -41,3 +42,28 @@ def test_from_config():
                                                             'target_bonus': 0.5}}))
     assert reward(MissionState(collided=True)) == -2.0
     assert reward(MissionState(target_reached=True)) == 0.5
+
+
+def test_proximity_penalty_costs_the_ticks_with_something_inside_its_range():
+    reward = RewardFunction(proximity_penalty=0.05, proximity_range=0.35)
+    clear, close = (1.0,) * 15 + (0.36,), (1.0,) * 15 + (0.34,)
+    assert reward(MissionState(progress=0.1), clear) == pytest.approx(0.1)
+    assert reward(MissionState(progress=0.1), close) == pytest.approx(0.05)
+    assert reward(MissionState(target_reached=True), close) == pytest.approx(0.95)
+    # A collision's penalty stands alone, as in Eq. 10.
+    assert reward(MissionState(collided=True), close) == -1.0
+    with pytest.raises(ObservationError, match='sonar'):
+        reward(MissionState(progress=0.1), None)
+    # Off (the default): the sonar is not needed and changes nothing.
+    assert RewardFunction()(MissionState(progress=0.1), close) == pytest.approx(0.1)
+
+
+def test_proximity_penalty_needs_the_sonar_in_the_state():
+    with pytest.raises(ConfigError, match='features.sonar'):
+        resolve({'reward': {'proximity_penalty': 0.05}})
+    with pytest.raises(ConfigError, match='proximity_range'):
+        resolve({'reward': {'proximity_range': 0.0}, 'features': {'sonar': True}})
+    config = resolve({'reward': {'proximity_penalty': 0.05, 'proximity_range': 0.4},
+                      'features': {'sonar': True}})
+    reward = RewardFunction.from_config(config)
+    assert (reward.proximity_penalty, reward.proximity_range) == (0.05, 0.4)

@@ -91,6 +91,9 @@ DEFAULTS = {
         'collision_penalty': 1.0,
         'target_bonus': 1.0,
         'target_includes_progress': False,
+        # Per tick ending with anything nearer to a sonar than proximity_range (m); 0: off.
+        'proximity_penalty': 0.0,
+        'proximity_range': 0.35,
     },
     'epsilon': {
         'kind': 'exponential',
@@ -166,12 +169,14 @@ _POSITIVE = (
     'robot.wheel_radius', 'robot.wheel_separation', 'dqn.learning_rate', 'dqn.batch_size',
     'dqn.replay_capacity', 'dqn.updates_per_step', 'dqn.target_sync_every',
     'dqn.huber_delta', 'dqn.n_step', 'epsilon.linear_episodes', 'validation.episodes',
+    'reward.proximity_range',
 )
 _NON_NEGATIVE = (
     # 0: the EKF's filtered state (EKF-DQN(0)); p >= 1: its p-step-ahead prediction.
     'features.prediction_horizon',
     'run.seed', 'run.eval_episodes', 'dqn.learning_starts', 'dqn.updates_per_episode',
     'dqn.grad_clip_norm', 'reward.collision_penalty', 'reward.target_bonus',
+    'reward.proximity_penalty',
     'validation.every', 'validation.start',
 )
 _UNIT_INTERVAL = ('learning.gamma', 'epsilon.start', 'epsilon.minimum', 'epsilon.decay',
@@ -348,6 +353,9 @@ def validate(config, source):
         # An episode cut by its step limit would leave its last steps' returns unfinished,
         # to be bootstrapped with fewer than n discounts; only terminal ends are handled.
         raise ConfigError(source, 'needs learning.terminal_on_timeout: true', key='dqn.n_step')
+    if config['reward']['proximity_penalty'] > 0.0 and not config['features']['sonar']:
+        # The penalty is judged on the sonar ranges, which the learner takes in only then.
+        raise ConfigError(source, 'needs features.sonar: true', key='reward.proximity_penalty')
     _validate_algorithm_source(config, source)
     _validate_qlearning(config['qlearning'], config['features'], source)
 

@@ -83,4 +83,4 @@ class MissionEnv(Env):
             'contact_speed': mission.contact_speed,
             'robot_caused_contact': mission.robot_caused_contact,
         }
-        return obs, self.reward_fn(mission), bool(mission.done), info
+        return obs, self.reward_fn(mission, obs.sonar_ranges), bool(mission.done), info
