@@ -64,7 +64,7 @@ def _gradients(states: Tensor, actions: Tensor, rewards: Tensor, next_states: Te
 
 
 def scripted_update(agent, indices):
-    """The agent's _learn_on with its ops in TorchScript (Adam as the learner runs it)."""
+    """The agent's _learn_on with its gradients in TorchScript (the rest as it runs)."""
     torch.set_flush_denormal(True)
     agent.replay.gather(indices, agent._np_states, agent._np_actions, agent._np_rewards,
                         agent._np_next, agent._np_dones)
@@ -74,10 +74,7 @@ def scripted_update(agent, indices):
                           agent._t_dones, online._weights_t, online.weights, online.biases,
                           target._weights_t, target.biases, agent._flat_params.grad,
                           agent.bootstrap_discount, agent.td_loss.beta)
-    agent._adam.step()
-    agent.updates += 1
-    if agent.updates % agent.target_sync_every == 0:
-        agent.target.load_state_dict(agent.online.state_dict())
+    agent._step_on_gradients()
     return float(loss.item())
 
 
@@ -99,10 +96,9 @@ def main(argv=None):
     args = parser.parse_args(argv)
     config = load_config(os.path.join(ROOT, 'config', 'learner', 'ekf_dqn_p1.yaml'))
     dqn = config['dqn']
-    if not (dqn['target_network'] and dqn['double_dqn'] and dqn['loss'] == 'huber'
-            and dqn['grad_clip_norm'] == 0.0 and dqn['policy_average_decay'] == 0.0):
-        print('the scripted update covers ekf_dqn_p1.yaml as it was: Huber, Double DQN, a '
-              'target network, no clipping, no average policy')
+    if not (dqn['target_network'] and dqn['double_dqn'] and dqn['loss'] == 'huber'):
+        print('the scripted gradients cover ekf_dqn_p1.yaml as it was: Huber loss, Double DQN '
+              'and a target network')
         return 1
     python, scripted = filled_agent(config), filled_agent(config)
     updates = {'python': lambda i: python._learn_on(i), 'torchscript':

@@ -38,7 +38,8 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.get("hog/score_threshold", o.perception.hog.score_threshold);
   p.get("clear_frames", o.braking.clear_frames);
   p.get("camera_timeout", o.braking.camera_timeout);
-  p.get("blank_depth", o.blank_depth);
+  std::string blank_depth = "brake";
+  p.get("blank_depth", blank_depth);
   p.get("use_sonar", o.use_sonar);
   p.get("sonar_range", o.sonar_range);
   p.get("camera/hfov_deg", o.perception.hfov_deg);
@@ -73,8 +74,8 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.get("tracks/sonar_sigma", o.tracker.sonar_sigma);
   p.rejectUnknown();
   if (!(o.frame_wait > 0)) p.fail("frame_wait", "> 0");
-  if (o.blank_depth != "brake" && o.blank_depth != "sonar") p.fail("blank_depth", "brake or sonar");
-  o.blank_depth_sonar = o.blank_depth == "sonar";
+  if (blank_depth != "brake" && blank_depth != "sonar") p.fail("blank_depth", "brake or sonar");
+  o.blank_depth_sonar = blank_depth == "sonar";
   if (o.blank_depth_sonar && !o.use_sonar) p.fail("blank_depth", "brake when use_sonar is false");
   const PerceptionOptions& v = o.perception;
   if (v.threads < 1) p.fail("threads", ">= 1");

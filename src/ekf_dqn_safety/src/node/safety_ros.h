@@ -33,12 +33,11 @@ struct NodeOptions {
   double sonar_range = 2.5;                 // m: returns farther away are not tracked
   double min_depth = 0.5, max_depth = 4.5;  // what the depth camera can measure
   BrakingConfig braking;                    // fail-safe: frames that stop coming or cannot be read
-  // A frame with no valid depth pixel: "brake" treats it as a bad frame (the fail-safe);
-  // "sonar" as a camera that sees nothing it can measure: no driving on, the rest judged on
-  // the sonar ring, every return in the camera's view counted as unlabelled (and, without
-  // this tick's scan, brake).
-  std::string blank_depth = "brake";
-  bool blank_depth_sonar = false;  // blank_depth == "sonar", read once
+  // ~blank_depth, a frame with no valid depth pixel: "brake" (false) treats it as a bad frame
+  // (the fail-safe); "sonar" (true) as a camera that sees nothing it can measure: no driving
+  // on, the rest judged on the sonar ring, every return in the camera's view counted as
+  // unlabelled (and, without this tick's scan, brake).
+  bool blank_depth_sonar = false;
   SsmConfig ssm;
   bool reaction_from_commands = true;  // ssm/reaction_time 0: the command period
   TrackerConfig tracker;

@@ -252,6 +252,12 @@ class DQNAgent(Agent):
         # The per-layer gradients are views of this buffer, so one fill zeroes them all.
         self._flat_params.grad.zero_()
         self._online_ops.backward(grad_q, self._t_states, activations)
+        self._step_on_gradients()
+        return float(loss.item())
+
+    def _step_on_gradients(self):
+        """The update's tail once the gradients are in: clipping, Adam's step, the moving
+        average and the target network's sync."""
         if self.grad_clip_norm > 0.0:
             nn.utils.clip_grad_norm_([self._flat_params], self.grad_clip_norm)
         self._adam.step()
@@ -261,7 +267,6 @@ class DQNAgent(Agent):
         self.updates += 1
         if self.target is not None and self.updates % self.target_sync_every == 0:
             self.target.load_state_dict(self.online.state_dict())
-        return float(loss.item())
 
     def abort_episode(self):
         # Forgets the updates still waiting for the step that never came; those made ahead
