@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """What would a learner without Python gain? The DQN update of `ekf_dqn_p1.yaml` as the
 learner runs it (agents/linear_stack.py, td_loss.py, adam_step.py), against the same ops in a
-TorchScript function, which runs them with no Python between them, as a C++ node would.
-Both must give the same bits; `make bench` prints the times.
+TorchScript function, which runs them with no Python between them, as a C++ node would; and
+the same again with the update's independent products on a second thread (torch.jit.fork:
+the two next-state passes beside the online pass, each weight's gradient beside the
+gradient it passes down), the one parallelism that keeps every product single-threaded and
+so keeps the bits. All must give the same bits; `make bench` prints the times.
 """
 
 import argparse
@@ -37,16 +40,35 @@ def _forward(x: Tensor, weights_t: List[Tensor], biases: List[Tensor],
 
 
 @torch.jit.script
+def _next_pass(x: Tensor, weights_t: List[Tensor], biases: List[Tensor]) -> Tensor:
+    unused: List[Tensor] = []
+    return _forward(x, weights_t, biases, unused, False)
+
+
+@torch.jit.script
+def _weight_gradient(grad: Tensor, layer_input: Tensor) -> Tensor:
+    return grad.t().mm(layer_input)
+
+
+@torch.jit.script
 def _gradients(states: Tensor, actions: Tensor, rewards: Tensor, next_states: Tensor,
                dones: Tensor, weights_t: List[Tensor], weights: List[Tensor],
                biases: List[Tensor], target_t: List[Tensor], target_b: List[Tensor],
-               flat_grad: Tensor, discount: float, beta: float) -> Tensor:
-    """Huber loss, Double DQN with a target network: ekf_dqn_p1.yaml's update up to Adam."""
+               flat_grad: Tensor, discount: float, beta: float, fork: bool) -> Tensor:
+    """Huber loss, Double DQN with a target network: ekf_dqn_p1.yaml's update up to Adam.
+    With `fork`, the products that do not wait for each other run on two threads."""
     activations: List[Tensor] = []
-    q = _forward(states, weights_t, biases, activations, True)
+    if fork:
+        next_future = torch.jit.fork(_next_pass, next_states, target_t, target_b)
+        chosen_future = torch.jit.fork(_next_pass, next_states, weights_t, biases)
+        q = _forward(states, weights_t, biases, activations, True)
+        next_q = torch.jit.wait(next_future)
+        chosen = torch.jit.wait(chosen_future).argmax(1, True)
+    else:
+        q = _forward(states, weights_t, biases, activations, True)
+        next_q = _next_pass(next_states, target_t, target_b)
+        chosen = _next_pass(next_states, weights_t, biases).argmax(1, True)
     predicted = q.gather(1, actions).squeeze(1)
-    next_q = _forward(next_states, target_t, target_b, activations, False)
-    chosen = _forward(next_states, weights_t, biases, activations, False).argmax(1, True)
     targets = rewards + discount * (1.0 - dones) * next_q.gather(1, chosen).squeeze(1)
     loss = torch.ops.aten.smooth_l1_loss(predicted, targets, 1, beta)
     grad = torch.ops.aten.smooth_l1_loss_backward(torch.ones_like(loss), predicted, targets,
@@ -56,14 +78,25 @@ def _gradients(states: Tensor, actions: Tensor, rewards: Tensor, next_states: Te
     inputs = [states] + activations
     for j in range(len(weights)):
         i = len(weights) - 1 - j
-        weights[i].grad.add_(grad.t().mm(inputs[i]))
-        biases[i].grad.add_(grad.sum([0], keepdim=True).squeeze(0))
-        if i > 0:
-            grad = torch.ops.aten.threshold_backward(grad.mm(weights[i]), activations[i - 1], 0)
+        passed_down = grad
+        if fork:
+            weight_future = torch.jit.fork(_weight_gradient, grad, inputs[i])
+            biases[i].grad.add_(grad.sum([0], keepdim=True).squeeze(0))
+            if i > 0:
+                passed_down = torch.ops.aten.threshold_backward(grad.mm(weights[i]),
+                                                                activations[i - 1], 0)
+            weights[i].grad.add_(torch.jit.wait(weight_future))
+        else:
+            weights[i].grad.add_(_weight_gradient(grad, inputs[i]))
+            biases[i].grad.add_(grad.sum([0], keepdim=True).squeeze(0))
+            if i > 0:
+                passed_down = torch.ops.aten.threshold_backward(grad.mm(weights[i]),
+                                                                activations[i - 1], 0)
+        grad = passed_down
     return loss
 
 
-def scripted_update(agent, indices):
+def scripted_update(agent, indices, fork=False):
     """The agent's _learn_on with its gradients in TorchScript (the rest as it runs)."""
     torch.set_flush_denormal(True)
     agent.replay.gather(indices, agent._np_states, agent._np_actions, agent._np_rewards,
@@ -73,7 +106,7 @@ def scripted_update(agent, indices):
         loss = _gradients(agent._t_states, agent._t_actions, agent._t_rewards, agent._t_next,
                           agent._t_dones, online._weights_t, online.weights, online.biases,
                           target._weights_t, target.biases, agent._flat_params.grad,
-                          agent.bootstrap_discount, agent.td_loss.beta)
+                          agent.bootstrap_discount, agent.td_loss.beta, fork)
     agent._step_on_gradients()
     return float(loss.item())
 
@@ -100,14 +133,18 @@ def main(argv=None):
         print('the scripted gradients cover ekf_dqn_p1.yaml as it was: Huber loss, Double DQN '
               'and a target network')
         return 1
-    python, scripted = filled_agent(config), filled_agent(config)
-    updates = {'python': lambda i: python._learn_on(i), 'torchscript':
-               lambda i: scripted_update(scripted, i)}
+    # Two inter-op threads for the forked variant; each product stays on one BLAS thread.
+    torch.set_num_interop_threads(2)
+    python, scripted, forked = (filled_agent(config) for _ in range(3))
+    updates = {'python': lambda i: python._learn_on(i),
+               'torchscript': lambda i: scripted_update(scripted, i),
+               'forked': lambda i: scripted_update(forked, i, fork=True)}
     for _ in range(600):   # past a target sync, and past TorchScript's profiling runs
         indices = python.replay.sample_indices(python.batch_size, python.rng)
-        assert updates['python'](indices) == updates['torchscript'](indices)
-    same = torch.equal(python._flat_params.view(torch.int32),
-                       scripted._flat_params.view(torch.int32))
+        losses = {update(indices) for update in updates.values()}
+        assert len(losses) == 1, losses
+    same = all(torch.equal(python._flat_params.view(torch.int32),
+                           agent._flat_params.view(torch.int32)) for agent in (scripted, forked))
     ms = {name: [] for name in updates}
     for _ in range(args.rounds):
         for name, update in updates.items():
@@ -117,13 +154,15 @@ def main(argv=None):
             for indices in batches:
                 update(indices)
             ms[name].append(1e3 * (time.perf_counter() - start) / args.updates)
-    print('| DQN update of ekf_dqn_p1.yaml, one thread | ms per update, median of %d rounds '
-          '(best) |' % args.rounds)
+    print('| DQN update of ekf_dqn_p1.yaml, one BLAS thread | ms per update, median of %d '
+          'rounds (best) |' % args.rounds)
     print('|---|---|')
     print('| as the learner runs it (Python between the ops) | %.3f (%.3f) |'
           % (np.median(ms['python']), min(ms['python'])))
     print('| the same ops in TorchScript (no Python between them) | %.3f (%.3f) |'
           % (np.median(ms['torchscript']), min(ms['torchscript'])))
+    print('| the same, the independent products on a second thread (torch.jit.fork) '
+          '| %.3f (%.3f) |' % (np.median(ms['forked']), min(ms['forked'])))
     print('| parameters equal bit for bit after 600 updates each | %s |'
           % ('yes' if same else 'NO'))
     return 0 if same else 1
