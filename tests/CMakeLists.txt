@@ -18,6 +18,7 @@ catkin_install_python(
   nodes/test_learner_runs.py
   nodes/test_safety_gate.py
   nodes/test_safety_stack.py
+  nodes/test_safety_realtime.py
   nodes/test_demo_topics.py
   nodes/test_sim_worlds.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

@@ -43,6 +43,10 @@ EKF_TOPICS = collections.OrderedDict([('ekf/odom', Odometry),
                                       ('ekf/prediction', StatePrediction)])
 
 
+# sim/reset calls before a missing tick 0 fails the test.
+RESET_ATTEMPTS = 3
+
+
 class LockstepError(AssertionError):
     """The stack did not answer the lockstep protocol in time."""
 
@@ -127,11 +131,22 @@ class LockstepDriver:
         """Starts an episode; returns its tick 0."""
         if self._reset is None:
             self.connect()
-        resp = self._reset(seed=seed, randomize_start=False, use_start_pose=False)
-        if not resp.success:
-            raise LockstepError('sim/reset refused: %s' % resp.message)
-        t0 = stamp_ns(resp.stamp)
-        tick = self._wait_tick(t0 - 1, 'tick 0')
+        for attempt in range(1, RESET_ATTEMPTS + 1):
+            resp = self._reset(seed=seed, randomize_start=False, use_start_pose=False)
+            if not resp.success:
+                raise LockstepError('sim/reset refused: %s' % resp.message)
+            t0 = stamp_ns(resp.stamp)
+            try:
+                tick = self._wait_tick(t0 - 1, 'tick 0')
+                break
+            except LockstepError:
+                # As the learner does (lockstep_env.py): a node whose links to the
+                # simulator came up after tick 0 was sent (a loaded machine) missed it, and
+                # a fresh reset with the same seed replays it exactly.
+                if attempt == RESET_ATTEMPTS:
+                    raise
+                rospy.logwarn('tick 0 incomplete after reset (attempt %d); resetting again',
+                              attempt)
         if tick.stamp_ns != t0 or tick.status.tick != 0:
             raise LockstepError('expected tick 0 at %d ns, got tick %d at %d ns'
                                 % (t0, tick.status.tick, tick.stamp_ns))

@@ -69,6 +69,39 @@ TEST(PersonTracker, UnlabelledSonarReturnsStartUnknownTracksThatExpire) {
   EXPECT_TRUE(tr.tracks().empty());
 }
 
+TEST(PersonTracker, ASonarReturnFromBehindAPersonDoesNotMoveThem) {
+  PersonTracker tr{TrackerConfig{}};
+  const Pose2 still;
+  // The camera sees a person 1 m ahead; the sonar beam in view passes beside them and
+  // echoes off the wall 0.5 m behind, inside the association gate.
+  for (int k = 0; k < 5; ++k) tr.update(0.5 * k, still, {at(1.0, 0.0)}, {}, {at(1.5, 0.25)});
+  ASSERT_EQ(tr.tracks().size(), 1u);
+  EXPECT_NEAR(tr.around(still)[0].x, 1.0, 0.05);
+  // A return from the person's near side, as the sonar gives it, does refine them.
+  tr.update(2.5, still, {at(1.0, 0.0)}, {}, {at(0.9, 0.0)});
+  EXPECT_LT(tr.around(still)[0].x, 0.97);
+}
+
+TEST(PersonTracker, ADetectionOlderThanTheTracksDoesNotTurnTheirTimeBack) {
+  PersonTracker tr{TrackerConfig{}};  // tracks live 1 s without a detection
+  const Pose2 still;
+  tr.update(1.0, still, {at(2.0, 0.0)}, {}, {});
+  tr.update(0.95, still, {at(2.0, 0.0)}, {}, {});  // a frame that came after a later scan
+  tr.update(1.98, still, {}, {}, {});
+  EXPECT_EQ(tr.tracks().size(), 1u);  // seen at 1.0, so not expired before 2.0
+  tr.update(2.05, still, {}, {}, {});
+  EXPECT_TRUE(tr.tracks().empty());
+}
+
+TEST(PersonTracker, AClockThatJumpsBackClearsTheTracks) {
+  PersonTracker tr{TrackerConfig{}};
+  const Pose2 still;
+  tr.update(100.0, still, {at(1.0, 0.0)}, {}, {});
+  tr.update(5.0, still, {}, {}, {});  // a simulator restarted, a bag played again
+  tr.update(50.0, still, {}, {}, {});
+  EXPECT_TRUE(tr.tracks().empty());
+}
+
 TEST(PersonTracker, BadConfigurationIsRefused) {
   TrackerConfig c;
   c.gate = 0.0;

@@ -43,7 +43,10 @@ class PersonTracker {
   explicit PersonTracker(TrackerConfig c);
   // The robot was at `pose` (ground frame) at `stamp`. `people`: camera person points;
   // `unlabelled`: sonar returns outside what the camera can see; `sonar_in_view`: sonar
-  // returns the camera could label (they only refine person tracks). All in base_link.
+  // returns the camera could label (they only refine person tracks, never from behind
+  // the person). All in base_link. A stamp older than the tracks' corrects them without
+  // turning their time back; one older by more than `timeout` (the clock was reset)
+  // clears them first.
   void update(double stamp, const Pose2& pose, const std::vector<PersonPoint>& people,
               const std::vector<PersonPoint>& unlabelled,
               const std::vector<PersonPoint>& sonar_in_view);
@@ -54,7 +57,8 @@ class PersonTracker {
 
  private:
   void predict(double stamp);
-  // Nearest-first association of detections (ground frame) to tracks allowed by `eligible`;
+  // Nearest-first association of detections (ground frame) to tracks allowed by
+  // `eligible(track, detection)`;
   // returns, per detection, the index of the track it updated or -1.
   template <typename Eligible>
   std::vector<int> associate(const std::vector<Eigen::Vector2d>& points, double sigma,

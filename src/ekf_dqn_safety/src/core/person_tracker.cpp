@@ -56,8 +56,13 @@ void PersonTracker::reset() {
 }
 
 void PersonTracker::predict(double stamp) {
-  const double dt = started_ ? std::max(0.0, stamp - stamp_) : 0.0;
-  stamp_ = stamp;
+  // The clock went back by more than a track lives (a restarted simulator, a bag played
+  // again): nothing tracked belongs to the new time.
+  if (started_ && stamp_ - stamp > cfg_.timeout) reset();
+  // A detection a little older than the tracks (outside lockstep, frames and scans come
+  // at their own times) corrects them where they are: the tracks' time never runs back.
+  const double dt = started_ ? stamp - stamp_ : 0.0;
+  if (!started_ || dt > 0.0) stamp_ = stamp;
   started_ = true;
   if (dt <= 0.0) return;
   Eigen::Matrix4d f = Eigen::Matrix4d::Identity();
@@ -81,7 +86,7 @@ std::vector<int> PersonTracker::associate(const std::vector<Eigen::Vector2d>& po
   std::vector<std::tuple<double, size_t, size_t>> pairs;
   for (size_t i = 0; i < points.size(); ++i)
     for (size_t j = 0; j < tracks_.size(); ++j) {
-      if (!eligible(tracks_[j])) continue;
+      if (!eligible(tracks_[j], points[i])) continue;
       const double d = (points[i] - tracks_[j].state.head<2>()).norm();
       if (d <= cfg_.gate) pairs.emplace_back(d, i, j);
     }
@@ -129,23 +134,31 @@ void PersonTracker::update(double stamp, const Pose2& pose, const std::vector<Pe
   // The camera says what is a person: it may claim any track, and a claimed sonar track
   // becomes a person.
   const auto cam = toGround(pose, people);
-  const auto cam_of = associate(cam, cfg_.camera_sigma, [](const Track&) { return true; });
+  const auto any = [](const Track&, const Eigen::Vector2d&) { return true; };
+  const auto cam_of = associate(cam, cfg_.camera_sigma, any);
   for (size_t i = 0; i < cam.size(); ++i) {
     if (cam_of[i] >= 0) {
       tracks_[static_cast<size_t>(cam_of[i])].kind = ObstacleKind::kPerson;
     } else {
-      start(cam[i], ObstacleKind::kPerson, cfg_.camera_sigma, stamp);
+      start(cam[i], ObstacleKind::kPerson, cfg_.camera_sigma, stamp_);
     }
   }
-  // Sonar returns the camera could label only refine people it labelled.
+  // Sonar returns the camera could label only refine people it labelled, and only from
+  // where the person can be: a sonar reports the nearest echo in its cone, so a return
+  // farther than the person (beyond the camera point's error) comes from behind them, and
+  // would move them out of the way.
+  const Eigen::Vector2d robot(pose.x, pose.y);
   associate(toGround(pose, sonar_in_view), cfg_.sonar_sigma,
-            [](const Track& t) { return t.kind == ObstacleKind::kPerson; });
+            [&](const Track& t, const Eigen::Vector2d& z) {
+              return t.kind == ObstacleKind::kPerson &&
+                     (z - robot).norm() <= (t.state.head<2>() - robot).norm() + cfg_.camera_sigma;
+            });
   const auto son = toGround(pose, unlabelled);
-  const auto son_of = associate(son, cfg_.sonar_sigma, [](const Track&) { return true; });
+  const auto son_of = associate(son, cfg_.sonar_sigma, any);
   for (size_t i = 0; i < son.size(); ++i)
-    if (son_of[i] < 0) start(son[i], ObstacleKind::kUnknown, cfg_.sonar_sigma, stamp);
+    if (son_of[i] < 0) start(son[i], ObstacleKind::kUnknown, cfg_.sonar_sigma, stamp_);
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [&](const Track& t) { return stamp - t.last_seen > cfg_.timeout; }),
+                               [&](const Track& t) { return stamp_ - t.last_seen > cfg_.timeout; }),
                 tracks_.end());
 }
 

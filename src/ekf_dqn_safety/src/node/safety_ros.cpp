@@ -16,6 +16,8 @@ namespace {
 constexpr char kRgbTopic[] = "camera/rgb/image_raw";
 constexpr char kDepthTopic[] = "camera/depth/image_raw";
 constexpr char kSonarTopic[] = "sonar";
+// s: the longest a command is taken to hold (a longer gap between commands is a pause).
+constexpr double kLongestPeriod = 1.0;
 
 NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   NodeOptions o;
@@ -236,6 +238,9 @@ void SafetyRos::locate(const ImagePtr& rgb, const ImagePtr& depth) {
     }
   }
   people_stamp_ = stamp;
+  // Outside lockstep a frame is stamped by the camera, not by any command: it goes into
+  // the tracks now, at its own time, and the decisions read them predicted to theirs.
+  if (!opt_.lockstep && !people_.empty()) tracker_.update(stamp, poseAt(stamp), people_, {}, {});
   if (opt_.lockstep) {
     gate_.onFrameDone(rgb->header.stamp.toNSec());
     releaseReady();
@@ -252,6 +257,28 @@ void SafetyRos::onSonar(const sensor_msgs::PointCloud2ConstPtr& m) {
   if (opt_.lockstep) {
     gate_.onSonarDone(m->header.stamp.toNSec());
     releaseReady();
+  } else {
+    std::vector<PersonPoint> unlabelled, in_view;
+    splitSonar(unlabelled, in_view);
+    tracker_.update(sonar_stamp_, poseAt(sonar_stamp_), {}, unlabelled, in_view);
+  }
+}
+
+Pose2 SafetyRos::poseAt(double stamp) const {
+  if (last_decision_ < 0.0) return pose_;
+  const double dt = std::clamp(stamp - last_decision_, -kLongestPeriod, kLongestPeriod);
+  return integrate(pose_, last_out_, dt);
+}
+
+void SafetyRos::splitSonar(std::vector<PersonPoint>& unlabelled,
+                           std::vector<PersonPoint>& in_view) const {
+  const double half = opt_.perception.hfov_deg * M_PI / 360.0;
+  for (const auto& p : sonar_) {
+    const double depth = p.x - opt_.perception.mount_x;
+    // A blank view labels nothing: every return in it may be a person.
+    const bool seen = !blank_view_ && depth >= opt_.min_depth && depth <= opt_.max_depth &&
+                      std::abs(std::atan2(p.y - opt_.perception.mount_y, depth)) < half;
+    (seen ? in_view : unlabelled).push_back(p);
   }
 }
 
@@ -280,7 +307,13 @@ void SafetyRos::onCommand(const geometry_msgs::TwistStampedConstPtr& m) {
   if (!opt_.lockstep) {
     geometry_msgs::TwistStamped cmd = *m;
     if (cmd.header.stamp.isZero()) cmd.header.stamp = ros::Time::now();
-    decide(cmd, health_.forCommand(cmd.header.stamp.toSec()));
+    const double stamp = cmd.header.stamp.toSec();
+    Decision health = health_.forCommand(stamp);
+    // The sonar's fail-safe, as the camera's: scans that stop coming brake.
+    if (!health.braking && opt_.use_sonar &&
+        (sonar_stamp_ < 0.0 || stamp - sonar_stamp_ > opt_.braking.camera_timeout))
+      health = {true, sonar_stamp_ < 0.0 ? "no sonar scan yet" : "sonar scans stopped"};
+    decide(cmd, health);
     return;
   }
   if (!gate_.addCommand(m->header.stamp.toNSec(), *m, wallNow()))
@@ -300,13 +333,19 @@ void SafetyRos::releaseReady() {
                         name(), stamp, opt_.frame_wait);
       health = health_.onMissingFrame(stamp);
     } else {
-      if (r.manifest_missing)
-        ROS_WARN_THROTTLE(5.0, "%s: no mission/status for tick %.3f within %.1f s", name(), stamp,
-                          opt_.frame_wait);
-      if (r.sonar_missing)
-        ROS_WARN_THROTTLE(5.0, "%s: the sonar scan of tick %.3f did not come within %.1f s", name(),
-                          stamp, opt_.frame_wait);
       health = health_.forCommand(stamp);
+      // Fail-safe as for a missing frame: without the manifest the node cannot know what
+      // was due; without the scan, nothing watches the sides and the back.
+      if (r.manifest_missing) {
+        ROS_WARN_THROTTLE(5.0, "%s: no mission/status for tick %.3f within %.1f s: braking", name(),
+                          stamp, opt_.frame_wait);
+        health = {true, "manifest of this tick missing"};
+      } else if (r.sonar_missing) {
+        ROS_WARN_THROTTLE(5.0,
+                          "%s: the sonar scan of tick %.3f did not come within %.1f s: braking",
+                          name(), stamp, opt_.frame_wait);
+        health = {true, "sonar scan of this tick missing"};
+      }
     }
     decide(r.command, health);
   }
@@ -321,31 +360,27 @@ void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& g
     health = {true, "command not finite"};
   }
   if (last_decision_ >= 0.0 && stamp > last_decision_) {
-    const double period = std::min(stamp - last_decision_, 1.0);
+    const double period = std::min(stamp - last_decision_, kLongestPeriod);
     pose_ = integrate(pose_, last_out_, period);
     if (opt_.reaction_from_commands) ssm_.reaction_time = std::max(period, 0.02);
   }
   last_decision_ = stamp;
-  // Only this instant's detections: older frames and scans are in the tracks already.
-  static const std::vector<PersonPoint> none;
-  const auto& people = std::abs(people_stamp_ - stamp) < 1e-6 ? people_ : none;
-  std::vector<PersonPoint> unlabelled, in_view;
-  const bool scan_now = std::abs(sonar_stamp_ - stamp) < 1e-6;
+  const bool scan_now = opt_.lockstep && std::abs(sonar_stamp_ - stamp) < 1e-6;
   if (blank_view_ && !scan_now && !health.braking) {
     // Nothing but this instant's scan can vet a turn the camera cannot see.
     health = {true, "blank view without this tick's sonar scan"};
   }
-  if (scan_now) {
-    const double half = opt_.perception.hfov_deg * M_PI / 360.0;
-    for (const auto& p : sonar_) {
-      const double depth = p.x - opt_.perception.mount_x;
-      // A blank view labels nothing: every return in it may be a person.
-      const bool seen = !blank_view_ && depth >= opt_.min_depth && depth <= opt_.max_depth &&
-                        std::abs(std::atan2(p.y - opt_.perception.mount_y, depth)) < half;
-      (seen ? in_view : unlabelled).push_back(p);
-    }
+  if (opt_.lockstep) {
+    // The tick's own frame and scan, stamped with the command: nothing else is due.
+    static const std::vector<PersonPoint> none;
+    const auto& people = std::abs(people_stamp_ - stamp) < 1e-6 ? people_ : none;
+    std::vector<PersonPoint> unlabelled, in_view;
+    if (scan_now) splitSonar(unlabelled, in_view);
+    tracker_.update(stamp, pose_, people, unlabelled, in_view);
+  } else {
+    // Frames and scans went in as they came: only predict the tracks to this instant.
+    tracker_.update(stamp, pose_, {}, {}, {});
   }
-  tracker_.update(stamp, pose_, people, unlabelled, in_view);
   const auto around = tracker_.around(pose_);
   geometry_msgs::TwistStamped out = cmd;
   SsmDecision d;

@@ -57,6 +57,10 @@ class SafetyRos {
   void onCommand(const geometry_msgs::TwistStampedConstPtr& m);
   void onTimer(const ros::WallTimerEvent&);
   void locate(const ImagePtr& rgb, const ImagePtr& depth);
+  // The robot's pose at `stamp`, dead-reckoned from the last decision's.
+  Pose2 poseAt(double stamp) const;
+  // Sonar returns split into those the camera could label (in view) and the rest.
+  void splitSonar(std::vector<PersonPoint>& unlabelled, std::vector<PersonPoint>& in_view) const;
   void releaseReady();
   // Tracks what is around at the command's stamp and publishes the gated command.
   void decide(const geometry_msgs::TwistStamped& cmd, const Decision& health);
