@@ -49,6 +49,29 @@ TEST(Ssm, ClosingPersonLimitsMoreThanTheSamePersonWalkingAway) {
   EXPECT_NE(closing.reason.find("person 1"), std::string::npos) << closing.reason;
 }
 
+TEST(Ssm, APersonWhoseTrackSaysTheyLeaveMayBeStandingInThePath) {
+  // A person stands ahead of the bumper; their track's velocity, made of a point that moved
+  // across them while the robot swung (safety_brake.test's node), says they walk off to
+  // the left at 0.55 m/s.
+  SsmConfig c;
+  c.reaction_time = 0.5;
+  for (const double approach : {0.5, 0.0}) {
+    c.person_approach_speed = approach;
+    // With an assumed approach speed they matter from farther away.
+    const double ahead = approach > 0.0 ? 0.98 : 0.65;
+    const std::vector<Obstacle> seen{person(ahead, 0.15, 0.24, 0.53)};
+    c.standing_hypothesis = false;
+    const SsmDecision trusted = decide(kForward, seen, c);
+    c.standing_hypothesis = true;
+    const SsmDecision both = decide(kForward, seen, c);
+    EXPECT_LT(both.scale, trusted.scale) << "approach " << approach;
+    EXPECT_GE(predictedSeparation(both.command, person(ahead, 0.15), c), c.person_separation)
+        << "approach " << approach;
+  }
+  // Someone far enough ahead is no reason to slow, standing or walking.
+  EXPECT_EQ(decide(kForward, {person(2.5, 0.0, 0.8, 0.0)}, c).scale, 1.0);
+}
+
 TEST(Ssm, ApproachSlowsDownBeforeItStops) {
   const SsmConfig c;
   double last = 1.0;

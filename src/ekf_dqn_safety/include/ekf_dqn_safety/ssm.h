@@ -42,6 +42,11 @@ struct SsmConfig {
   // is trusted; on the scenario suite 0.5 and 0.2 held the robot beside standing people
   // until episodes timed out, at no gain in contacts (docs/results/safety_study/study.md).
   double person_approach_speed = 0.0;
+  // true: every track that moves is judged twice, walking on at its velocity and standing
+  // where it is. A person may stop at any moment, and a velocity estimated from a few noisy
+  // points can say that they are leaving the robot's path when they stand in it (the near
+  // locator's point moves across a person as the robot turns in front of them).
+  bool standing_hypothesis = false;
   double slack = 0.02;           // m a motion may come closer than standing still (corner sweep)
   double time_step = 0.05;       // s between predicted poses
   int speed_steps = 20;          // the command is scaled by k / speed_steps, k = speed_steps..0

@@ -231,7 +231,14 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
   if (seen.empty() && !forward_refused) return d;
   std::vector<Obstacle> around;
   around.reserve(seen.size());
-  for (const auto& o : seen) around.push_back(assumed(o, c));
+  for (const auto& o : seen) {
+    around.push_back(assumed(o, c));
+    if (c.standing_hypothesis && (o.vx != 0.0 || o.vy != 0.0)) {
+      Obstacle standing_there = o;
+      standing_there.vx = standing_there.vy = 0.0;
+      around.push_back(assumed(standing_there, c));
+    }
+  }
   // Every candidate is judged over the same window, the learner's command's protective
   // time, against standing still at the same instants: wherever a person would come closer
   // than the protective distance, the robot must not be nearer to them than if it stood.

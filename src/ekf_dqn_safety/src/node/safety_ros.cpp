@@ -59,6 +59,7 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   p.get("ssm/person_separation", o.ssm.person_separation);
   p.get("ssm/unknown_separation", o.ssm.unknown_separation);
   p.get("ssm/person_approach_speed", o.ssm.person_approach_speed);
+  p.get("ssm/standing_hypothesis", o.ssm.standing_hypothesis);
   p.get("ssm/slack", o.ssm.slack);
   p.get("ssm/time_step", o.ssm.time_step);
   p.get("ssm/speed_steps", o.ssm.speed_steps);
