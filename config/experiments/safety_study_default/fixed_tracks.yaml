@@ -6,7 +6,7 @@
 # point's error. That is a fix, taken whatever this measures; this spec measures what it
 # changed on the study seeds, and is the reference for the variants after it. (The commit's
 # other fixes, outside lockstep and for missing manifests or scans, change nothing here.)
-description: turn_away_near_small with the tracks fixed (commit 5f1f56d: no sonar return in view moves a person from behind them)
+description: "turn_away_near_small with the tracks fixed (commit 5f1f56d: no sonar return in view moves a person from behind them)"
 runs_root: runs/safety_study_default/fixed_tracks
 shared_root: runs/safety_study_default
 results: docs/results/safety_study_default/fixed_tracks
