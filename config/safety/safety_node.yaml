@@ -27,7 +27,7 @@ ssm:                  # speed and separation monitoring
   person_separation: 0.25   # m kept to a camera-labelled person: intrusion 0.1 + detection 0.13 + robot pose 0.02
   unknown_separation: 0.15  # m kept to an unlabelled sonar return: intrusion 0.1 + sonar 0.03 + pose 0.02
   person_approach_speed: 0.0  # m/s a person is assumed to close in at least; 0: their tracked velocity (study: docs/results/safety_study/study.md)
-  standing_hypothesis: false  # true: a track that moves is also judged standing where it is (a person may stop; a noisy velocity may say they leave)
+  standing_hypothesis: true  # a track that moves is also judged standing where it is (a person may stop; a noisy velocity may say they leave; study: docs/results/safety_study_default/study.md)
   slack: 0.02         # m a turn in place may sweep a corner closer
   time_step: 0.05     # s between predicted poses
   speed_steps: 20     # commands tried: the learner's times 20/20, 19/20, ..., 1/20

@@ -268,7 +268,45 @@ TEST(Ssm, ConfigurationIsChecked) {
   c = SsmConfig{};
   c.turn_away_after = -1.0;
   EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
+  c = SsmConfig{};
+  c.decel = 1e-9;  // a stop from walking speed predicted over years
+  EXPECT_THROW(checkSsmConfig(c), std::invalid_argument);
   EXPECT_NO_THROW(checkSsmConfig(SsmConfig{}));
+}
+
+TEST(Ssm, BackingAwayIsJudgedUntilItHasBraked) {
+  // A walker closes in at 0.8 m/s 0.3 m ahead of the bumper; something stands 0.25 m
+  // behind. The learner's creep is refused; it would have braked in 0.14 s, the reverse at
+  // 0.5 m/s takes 1.1 s, 0.3 m of travel: judged over the creep's window, it looked clear
+  // of what is behind (0.07 m).
+  Obstacle behind = person(-0.4775, 0.0);
+  behind.kind = ObstacleKind::kUnknown;
+  behind.id = 2;
+  SsmConfig c;
+  c.turn_away_speed = 0.0;
+  c.back_away_speed = 0.5;
+  const SsmDecision d = decide({0.02, 0.0}, {person(0.5275, 0.0, -0.8, 0.0), behind}, c);
+  EXPECT_EQ(d.scale, 0.0) << d.reason;
+  EXPECT_GE(d.command.v, 0.0) << d.reason;
+  // With nothing behind it does back away.
+  EXPECT_LT(decide({0.02, 0.0}, {person(0.5275, 0.0, -0.8, 0.0)}, c).command.v, 0.0);
+}
+
+TEST(Ssm, ACommandTooFastToPredictIsRefusedAndFastOnesAreNotPassedThrough) {
+  const Obstacle ahead = person(0.5, 0.0);
+  // 20 m/s: 40 s to brake at 0.5 m/s^2.
+  const SsmDecision absurd = decide({20.0, 0.0}, {ahead}, SsmConfig{});
+  EXPECT_EQ(absurd.scale, 0.0);
+  EXPECT_EQ(absurd.command.v, 0.0);
+  // 20 m/s with a hard brake (1 s): predicted poses 0.05 s apart would jump 1 m, past the
+  // person and their protective distance between two of them.
+  SsmConfig c;
+  c.decel = 20.0;
+  const SsmDecision fast = decide({20.0, 0.0}, {ahead}, c);
+  EXPECT_LT(fast.scale, 1.0);
+  SsmConfig fine = c;  // checked with poses 1 ms apart
+  fine.time_step = 0.001;
+  EXPECT_GE(predictedSeparation(fast.command, ahead, fine), c.person_separation - 0.01);
 }
 
 TEST(Ssm, ABlankViewRefusesDrivingOnButLetsTheRobotTurnAway) {

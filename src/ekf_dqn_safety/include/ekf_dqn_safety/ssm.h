@@ -46,7 +46,9 @@ struct SsmConfig {
   // where it is. A person may stop at any moment, and a velocity estimated from a few noisy
   // points can say that they are leaving the robot's path when they stand in it (the near
   // locator's point moves across a person as the robot turns in front of them).
-  bool standing_hypothesis = false;
+  // On the study seeds it cut timeouts 19 -> 17 and lost no goal
+  // (docs/results/safety_study_default/study.md).
+  bool standing_hypothesis = true;
   double slack = 0.02;           // m a motion may come closer than standing still (corner sweep)
   double time_step = 0.05;       // s between predicted poses
   int speed_steps = 20;          // the command is scaled by k / speed_steps, k = speed_steps..0

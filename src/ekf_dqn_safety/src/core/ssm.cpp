@@ -8,6 +8,12 @@
 namespace ekf_dqn_safety {
 namespace {
 
+// m: the most the robot and an obstacle may move toward each other between predicted poses
+// (the smallest protective distance, so no one is passed through between two of them).
+constexpr double kMaxStepTravel = 0.15;
+// s: a command that would take longer to brake is refused, not predicted.
+constexpr double kLongestStop = 20.0;
+
 // Time to brake a command to a standstill: the body's fastest point (the wheel side when
 // turning) decelerates at `decel`.
 double stopTime(const Twist2D& t, const SsmConfig& c) {
@@ -112,7 +118,8 @@ void checkSsmConfig(const SsmConfig& c) {
     if (!ok) throw std::invalid_argument(std::string(field) + " must be " + range);
   };
   need(c.reaction_time >= 0.0 && std::isfinite(c.reaction_time), "reaction_time", ">= 0 s");
-  need(c.decel > 0.0 && std::isfinite(c.decel), "decel", "> 0 m/s^2");
+  // Below 0.05 m/s^2 a stop from walking speed is predicted over minutes.
+  need(c.decel >= 0.05 && c.decel <= 20.0, "decel", "in [0.05, 20] m/s^2");
   need(c.person_separation >= 0.0 && std::isfinite(c.person_separation), "person_separation",
        ">= 0 m");
   need(c.unknown_separation >= 0.0 && std::isfinite(c.unknown_separation), "unknown_separation",
@@ -221,11 +228,36 @@ SsmDecision decideInTurn(double stamp, const Twist2D& wanted, const std::vector<
   return d;
 }
 
-SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, const SsmConfig& c,
-                   const DecideContext& context) {
+// The config with its time step shortened where the fastest motion judged (the command, the
+// node's own turn and reverse, against the fastest obstacle) would move more than
+// kMaxStepTravel between two predicted poses: a fast enough command would otherwise pass
+// through someone between them.
+static SsmConfig withStep(const SsmConfig& config, const Twist2D& wanted,
+                          const std::vector<Obstacle>& seen) {
+  double robot = std::max({std::abs(wanted.v) + std::abs(wanted.omega) * config.robot_length,
+                           config.turn_away_speed * config.robot_length, config.back_away_speed});
+  double obstacle = config.person_approach_speed;
+  for (const auto& o : seen) obstacle = std::max(obstacle, std::hypot(o.vx, o.vy));
+  SsmConfig c = config;
+  const double relative = robot + obstacle;
+  if (relative * c.time_step > kMaxStepTravel) c.time_step = kMaxStepTravel / relative;
+  return c;
+}
+
+SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen,
+                   const SsmConfig& config, const DecideContext& context) {
   SsmDecision d;
   d.command = wanted;
   d.reason = "clear";
+  if (stopTime(wanted, config) > kLongestStop) {
+    // Nothing real drives like that: a learner's fault, not a motion to predict.
+    d.command = {};
+    d.scale = 0.0;
+    d.reason = "stopped: a command that would take over " +
+               std::to_string(static_cast<int>(kLongestStop)) + " s to brake";
+    return d;
+  }
+  const SsmConfig c = withStep(config, wanted, seen);
   const bool forward_refused = context.blank_ahead && wanted.v > 0.0;
   const bool take_over = context.held && c.turn_away_speed > 0.0;
   if (seen.empty() && !forward_refused) return d;
@@ -297,12 +329,22 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen, con
   if (!take_over && ownTurnAllowed()) return turnInPlace();
   if (c.back_away_speed > 0.0 && limiting >= 0) {
     const Twist2D back{-c.back_away_speed, 0.0};
+    // Judged over its own protective time: reversing may take longer to brake than the
+    // learner's command would, and whoever is behind must stay clear until it has.
+    const double back_horizon = std::max(horizon, c.reaction_time + stopTime(back, c));
+    bool back_allowed = true;
+    std::vector<double> still_there;
+    for (const auto& o : around) {
+      separations(back, o, back_horizon, c, s);
+      separations({}, o, back_horizon, c, still_there);
+      if (closerThanStanding(s, still_there, required(o, c), 1e-9)) back_allowed = false;
+    }
     // Worth it when it leaves more room at the instant they would come closest.
-    const auto away = separations(back, around[limiting], horizon, c);
-    const auto& still = standing[static_cast<size_t>(limiting)];
+    const auto away = separations(back, around[limiting], back_horizon, c);
+    const auto still = separations({}, around[limiting], back_horizon, c);
     const auto k =
         static_cast<size_t>(std::min_element(still.begin(), still.end()) - still.begin());
-    if (blocker(back) < 0 && away[k] > still[k] + c.slack) {
+    if (back_allowed && away[k] > still[k] + c.slack) {
       d.command = back;
       d.reason = "backing away from " + from;
       return d;

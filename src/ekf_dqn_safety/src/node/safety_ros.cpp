@@ -53,8 +53,10 @@ NodeOptions loadOptions(const ros::NodeHandle& pnh) {
   // 0: the interval between the learner's commands (the control tick: a command holds
   // that long before the next decision can change it).
   o.reaction_from_commands = o.ssm.reaction_time == 0.0;
-  // Until two commands have come, the period is not known: the paper task's tick.
-  if (o.reaction_from_commands) o.ssm.reaction_time = 0.1;
+  // Until two commands have come, the period is not known: the longest the node counts
+  // (decide() caps a period at 1 s), so the first command is not judged as if it held
+  // for less time than it may (0.1 s did, for the default task's 0.5 s ticks).
+  if (o.reaction_from_commands) o.ssm.reaction_time = kLongestPeriod;
   p.get("ssm/decel", o.ssm.decel);
   p.get("ssm/person_separation", o.ssm.person_separation);
   p.get("ssm/unknown_separation", o.ssm.unknown_separation);
