@@ -10,6 +10,7 @@
        doc="ssd: the folder of ssdlite_person.pbtxt and ssdlite_person/ (scripts/fetch_ssd_model.sh)"/>
   <arg name="config_dir" default="$(dirname)/../config"/>
   <arg name="clear_frames" default="" doc="overrides config/safety/safety_node.yaml"/>
+  <arg name="use_sonar" default="" doc="true/false overrides config/safety/safety_node.yaml (false: a camera without a sonar ring)"/>
   <arg name="params" default="" doc="a YAML file of keys that override config/safety/safety_node.yaml's (studies)"/>
   <arg name="output" default="log"/>
 
@@ -25,5 +26,7 @@
     <param name="ssd/text_graph" value="$(arg ssd_dir)/ssdlite_person.pbtxt"/>
     <param if="$(eval arg('clear_frames') != '')" name="clear_frames"
            value="$(arg clear_frames)" type="int"/>
+    <param if="$(eval arg('use_sonar') != '')" name="use_sonar" value="$(arg use_sonar)"
+           type="bool"/>
   </node>
 </launch>

@@ -39,10 +39,15 @@ class SafetyRealtime(unittest.TestCase):
                              callback_args=cls.statuses)]
         nav = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10)
         rospy.wait_for_service('sim/reset', timeout=30)
+        # The node subscribes before it loads its model and answers only once it spins: a
+        # standing command answered on cmd_vel says it is up.
         deadline = time.monotonic() + 30
-        while nav.get_num_connections() < 1 and time.monotonic() < deadline:
-            time.sleep(0.05)
-        time.sleep(0.5)
+        while not cls.out and time.monotonic() < deadline and not rospy.is_shutdown():
+            probe = TwistStamped()
+            probe.header.stamp = rospy.Time.now()
+            nav.publish(probe)
+            time.sleep(0.1)
+        assert cls.out, 'the safety node never answered on cmd_vel'
         reset = rospy.ServiceProxy('sim/reset', ResetEpisode)(seed=1, randomize_start=False)
         cls.start = reset.stamp
         cls.sent = 0

@@ -93,11 +93,37 @@ TEST(PersonTracker, ADetectionOlderThanTheTracksDoesNotTurnTheirTimeBack) {
   EXPECT_TRUE(tr.tracks().empty());
 }
 
+TEST(PersonTracker, ALateCommandAsksForTheTracksAndClearsNothing) {
+  PersonTracker tr{TrackerConfig{}};
+  const Pose2 still;
+  tr.update(10.0, still, {at(1.0, 0.0)}, {}, {});
+  tr.update(10.5, still, {at(1.0, 0.0)}, {}, {});
+  tr.update(8.9, still, {}, {}, {});  // a command stamped with the observation it acted on
+  EXPECT_EQ(tr.tracks().size(), 1u);
+}
+
+TEST(PersonTracker, ALateDetectionIsCarriedAlongTheWalkersWay) {
+  PersonTracker tr{TrackerConfig{}};
+  const Pose2 still;
+  for (int k = 0; k <= 10; ++k) tr.update(0.1 * k, still, {at(3.0 - 0.1 * k, 0.0)}, {}, {});
+  // A frame of 0.8 s, still in inference when the scan of 1.0 s went in: the walker was at
+  // 2.2 m then, and is at 2.0 m now.
+  tr.update(0.8, still, {at(2.2, 0.0)}, {}, {});
+  ASSERT_EQ(tr.tracks().size(), 1u);
+  EXPECT_NEAR(tr.around(still)[0].x, 2.0, 0.03);
+  // It was seen at 1.0 s, not at 0.8 s: it lives until 2.0 s.
+  tr.update(1.95, still, {}, {}, {});
+  EXPECT_EQ(tr.tracks().size(), 1u);
+}
+
 TEST(PersonTracker, AClockThatJumpsBackClearsTheTracks) {
   PersonTracker tr{TrackerConfig{}};
   const Pose2 still;
   tr.update(100.0, still, {at(1.0, 0.0)}, {}, {});
-  tr.update(5.0, still, {}, {}, {});  // a simulator restarted, a bag played again
+  // A simulator restarted, a bag played again: the next scan comes from the new time.
+  tr.update(5.0, still, {}, {at(0.0, -1.0)}, {});
+  ASSERT_EQ(tr.tracks().size(), 1u);
+  EXPECT_EQ(tr.tracks()[0].kind, ObstacleKind::kUnknown);  // the person of t = 100 is gone
   tr.update(50.0, still, {}, {}, {});
   EXPECT_TRUE(tr.tracks().empty());
 }

@@ -44,9 +44,10 @@ class PersonTracker {
   // The robot was at `pose` (ground frame) at `stamp`. `people`: camera person points;
   // `unlabelled`: sonar returns outside what the camera can see; `sonar_in_view`: sonar
   // returns the camera could label (they only refine person tracks, never from behind
-  // the person). All in base_link. A stamp older than the tracks' corrects them without
-  // turning their time back; one older by more than `timeout` (the clock was reset)
-  // clears them first.
+  // the person). All in base_link. Detections stamped a little older than the tracks are
+  // carried on along each track's velocity, without turning the tracks' time back; older
+  // by more than `timeout` (the clock was reset) they clear the tracks first. An update
+  // without detections never does: it only predicts to a later stamp.
   void update(double stamp, const Pose2& pose, const std::vector<PersonPoint>& people,
               const std::vector<PersonPoint>& unlabelled,
               const std::vector<PersonPoint>& sonar_in_view);
@@ -64,11 +65,15 @@ class PersonTracker {
   std::vector<int> associate(const std::vector<Eigen::Vector2d>& points, double sigma,
                              Eligible eligible);
   void correct(Track& t, const Eigen::Vector2d& z, double sigma, double stamp);
+  // Detection z of the current update, moved on to the tracks' time along t's velocity.
+  Eigen::Vector2d carried(const Track& t, const Eigen::Vector2d& z) const;
   void start(const Eigen::Vector2d& z, ObstacleKind kind, double sigma, double stamp);
 
   TrackerConfig cfg_;
   std::vector<Track> tracks_;
   double stamp_ = 0.0;
+  double lag_ = 0.0;   // s the current update's detections are older than the tracks
+  double seen_ = 0.0;  // their own stamp
   bool started_ = false;
   int next_id_ = 0;
 };

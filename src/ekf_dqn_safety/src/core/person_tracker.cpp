@@ -87,7 +87,7 @@ std::vector<int> PersonTracker::associate(const std::vector<Eigen::Vector2d>& po
   for (size_t i = 0; i < points.size(); ++i)
     for (size_t j = 0; j < tracks_.size(); ++j) {
       if (!eligible(tracks_[j], points[i])) continue;
-      const double d = (points[i] - tracks_[j].state.head<2>()).norm();
+      const double d = (carried(tracks_[j], points[i]) - tracks_[j].state.head<2>()).norm();
       if (d <= cfg_.gate) pairs.emplace_back(d, i, j);
     }
   std::sort(pairs.begin(), pairs.end());
@@ -97,9 +97,15 @@ std::vector<int> PersonTracker::associate(const std::vector<Eigen::Vector2d>& po
     if (of_point[i] >= 0 || used[j]) continue;
     of_point[i] = static_cast<int>(j);
     used[j] = true;
-    correct(tracks_[j], points[i], sigma, stamp_);
+    correct(tracks_[j], carried(tracks_[j], points[i]), sigma, seen_);
   }
   return of_point;
+}
+
+Eigen::Vector2d PersonTracker::carried(const Track& t, const Eigen::Vector2d& z) const {
+  // A detection older than the tracks is where the person was: carried on to where they are
+  // by their velocity, or a walker would be pulled back along their way.
+  return z + lag_ * t.state.tail<2>();
 }
 
 void PersonTracker::correct(Track& t, const Eigen::Vector2d& z, double sigma, double stamp) {
@@ -109,7 +115,7 @@ void PersonTracker::correct(Track& t, const Eigen::Vector2d& z, double sigma, do
   const Eigen::Matrix<double, 4, 2> k = t.cov * h.transpose() * s.inverse();
   t.state += k * (z - h * t.state);
   t.cov = (Eigen::Matrix4d::Identity() - k * h) * t.cov;
-  t.last_seen = stamp;
+  t.last_seen = std::max(t.last_seen, stamp);
   ++t.hits;
 }
 
@@ -130,7 +136,13 @@ void PersonTracker::start(const Eigen::Vector2d& z, ObstacleKind kind, double si
 void PersonTracker::update(double stamp, const Pose2& pose, const std::vector<PersonPoint>& people,
                            const std::vector<PersonPoint>& unlabelled,
                            const std::vector<PersonPoint>& sonar_in_view) {
+  // Nothing detected: only the tracks at `stamp` are asked for. A late command asks that
+  // too, and is no clock reset.
+  const bool nothing = people.empty() && unlabelled.empty() && sonar_in_view.empty();
+  if (nothing && started_ && stamp < stamp_) return;
   predict(stamp);
+  lag_ = std::max(0.0, stamp_ - stamp);
+  seen_ = stamp_ - lag_;
   // The camera says what is a person: it may claim any track, and a claimed sonar track
   // becomes a person.
   const auto cam = toGround(pose, people);
@@ -140,7 +152,7 @@ void PersonTracker::update(double stamp, const Pose2& pose, const std::vector<Pe
     if (cam_of[i] >= 0) {
       tracks_[static_cast<size_t>(cam_of[i])].kind = ObstacleKind::kPerson;
     } else {
-      start(cam[i], ObstacleKind::kPerson, cfg_.camera_sigma, stamp_);
+      start(cam[i], ObstacleKind::kPerson, cfg_.camera_sigma, seen_);
     }
   }
   // Sonar returns the camera could label only refine people it labelled, and only from
@@ -151,12 +163,13 @@ void PersonTracker::update(double stamp, const Pose2& pose, const std::vector<Pe
   associate(toGround(pose, sonar_in_view), cfg_.sonar_sigma,
             [&](const Track& t, const Eigen::Vector2d& z) {
               return t.kind == ObstacleKind::kPerson &&
-                     (z - robot).norm() <= (t.state.head<2>() - robot).norm() + cfg_.camera_sigma;
+                     (carried(t, z) - robot).norm() <=
+                         (t.state.head<2>() - robot).norm() + cfg_.camera_sigma;
             });
   const auto son = toGround(pose, unlabelled);
   const auto son_of = associate(son, cfg_.sonar_sigma, any);
   for (size_t i = 0; i < son.size(); ++i)
-    if (son_of[i] < 0) start(son[i], ObstacleKind::kUnknown, cfg_.sonar_sigma, stamp_);
+    if (son_of[i] < 0) start(son[i], ObstacleKind::kUnknown, cfg_.sonar_sigma, seen_);
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                [&](const Track& t) { return stamp_ - t.last_seen > cfg_.timeout; }),
                 tracks_.end());

@@ -334,10 +334,14 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen,
     const double back_horizon = std::max(horizon, c.reaction_time + stopTime(back, c));
     bool back_allowed = true;
     std::vector<double> still_there;
-    for (const auto& o : around) {
+    for (size_t i = 0; i < around.size(); ++i) {
+      const Obstacle& o = around[i];
       separations(back, o, back_horizon, c, s);
       separations({}, o, back_horizon, c, still_there);
       if (closerThanStanding(s, still_there, required(o, c), 1e-9)) back_allowed = false;
+      if (c.lookahead <= 0.0) continue;
+      separations(back, o, c.lookahead, c.lookahead, c, s);
+      if (closerThanStanding(s, standing_long[i], required(o, c), 1e-9)) back_allowed = false;
     }
     // Worth it when it leaves more room at the instant they would come closest.
     const auto away = separations(back, around[limiting], back_horizon, c);

@@ -196,6 +196,21 @@ SafetyRos::SafetyRos(ros::NodeHandle& nh, ros::NodeHandle& pnh)
            opt_.lockstep ? ", lockstep" : "");
 }
 
+void SafetyRos::noticeClockReset() {
+  const double now = ros::Time::now().toSec();
+  // The clock went back by more than a track lives (a simulator restarted, a bag played
+  // again): what was tracked and dead-reckoned belongs to the old time.
+  if (last_now_ >= 0.0 && now < last_now_ - opt_.tracker.timeout) {
+    ROS_WARN("%s: the clock went back from %.3f to %.3f s: tracks cleared", name(), last_now_, now);
+    tracker_.reset();
+    pose_ = Pose2{};
+    last_out_ = Twist2D{};
+    last_decision_ = -1.0;
+    memory_ = SsmMemory{};
+  }
+  last_now_ = now;
+}
+
 void SafetyRos::onRgb(const ImagePtr& m) {
   if (auto pair = pairer_.addRgb(m->header.stamp.toNSec(), m)) locate(pair->first, pair->second);
 }
@@ -243,6 +258,7 @@ void SafetyRos::locate(const ImagePtr& rgb, const ImagePtr& depth) {
   people_stamp_ = stamp;
   // Outside lockstep a frame is stamped by the camera, not by any command: it goes into
   // the tracks now, at its own time, and the decisions read them predicted to theirs.
+  if (!opt_.lockstep) noticeClockReset();
   if (!opt_.lockstep && !people_.empty()) tracker_.update(stamp, poseAt(stamp), people_, {}, {});
   if (opt_.lockstep) {
     gate_.onFrameDone(rgb->header.stamp.toNSec());
@@ -254,13 +270,19 @@ void SafetyRos::locate(const ImagePtr& rgb, const ImagePtr& depth) {
 
 void SafetyRos::onSonar(const sensor_msgs::PointCloud2ConstPtr& m) {
   std::string problem;
-  sonar_ = sonarPoints(cloudView(*m), opt_.sonar_range, &problem);
-  if (!problem.empty()) ROS_WARN_THROTTLE(5.0, "%s: sonar ignored: %s", name(), problem.c_str());
+  auto points = sonarPoints(cloudView(*m), opt_.sonar_range, &problem);
+  if (!problem.empty()) {
+    // Not a scan: the sonar's fail-safe (a tick's scan missing, scans that stop) sees none.
+    ROS_WARN_THROTTLE(5.0, "%s: sonar ignored: %s", name(), problem.c_str());
+    return;
+  }
+  sonar_ = std::move(points);
   sonar_stamp_ = m->header.stamp.toSec();
   if (opt_.lockstep) {
     gate_.onSonarDone(m->header.stamp.toNSec());
     releaseReady();
   } else {
+    noticeClockReset();
     std::vector<PersonPoint> unlabelled, in_view;
     splitSonar(unlabelled, in_view);
     tracker_.update(sonar_stamp_, poseAt(sonar_stamp_), {}, unlabelled, in_view);
@@ -308,6 +330,7 @@ void SafetyRos::onCommand(const geometry_msgs::TwistStampedConstPtr& m) {
     return;
   }
   if (!opt_.lockstep) {
+    noticeClockReset();
     geometry_msgs::TwistStamped cmd = *m;
     if (cmd.header.stamp.isZero()) cmd.header.stamp = ros::Time::now();
     const double stamp = cmd.header.stamp.toSec();
@@ -367,7 +390,9 @@ void SafetyRos::decide(const geometry_msgs::TwistStamped& cmd, const Decision& g
     pose_ = integrate(pose_, last_out_, period);
     if (opt_.reaction_from_commands) ssm_.reaction_time = std::max(period, 0.02);
   }
-  last_decision_ = stamp;
+  // A command stamped before the last one (outside lockstep) does not turn the dead
+  // reckoning's time back.
+  last_decision_ = std::max(last_decision_, stamp);
   const bool scan_now = opt_.lockstep && std::abs(sonar_stamp_ - stamp) < 1e-6;
   if (blank_view_ && !scan_now && !health.braking) {
     // Nothing but this instant's scan can vet a turn the camera cannot see.

@@ -57,6 +57,9 @@ class SafetyRos {
   void onCommand(const geometry_msgs::TwistStampedConstPtr& m);
   void onTimer(const ros::WallTimerEvent&);
   void locate(const ImagePtr& rgb, const ImagePtr& depth);
+  // Outside lockstep (no tick 0 says a new episode began): clears the tracks when the
+  // ROS clock has gone back.
+  void noticeClockReset();
   // The robot's pose at `stamp`, dead-reckoned from the last decision's.
   Pose2 poseAt(double stamp) const;
   // Sonar returns split into those the camera could label (in view) and the rest.
@@ -80,6 +83,7 @@ class SafetyRos {
   bool blank_view_ = false;  // the newest frame measured nothing (blank_depth "sonar")
   Pose2 pose_;               // dead reckoning from the commands this node let through
   double last_decision_ = -1.0;
+  double last_now_ = -1.0;  // ROS time at the last input outside lockstep
   Twist2D last_out_;
   float last_p_ = 0.0f, last_ms_ = 0.0f;
   unsigned frames_ = 0, gated_ = 0, bad_frames_ = 0, blank_frames_ = 0;
