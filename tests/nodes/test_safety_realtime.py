@@ -39,6 +39,10 @@ class SafetyRealtime(unittest.TestCase):
                              callback_args=cls.statuses)]
         nav = rospy.Publisher('nav/cmd_vel', TwistStamped, queue_size=10)
         rospy.wait_for_service('sim/reset', timeout=30)
+        deadline = time.monotonic() + 30
+        while rospy.Time.now() <= rospy.Time(0) + OFFSET and time.monotonic() < deadline:
+            time.sleep(0.05)  # the simulator's clock has not reached this client yet
+        assert rospy.Time.now() > rospy.Time(0) + OFFSET, 'no /clock from the simulator'
         # The node subscribes before it loads its model and answers only once it spins: a
         # standing command answered on cmd_vel says it is up.
         deadline = time.monotonic() + 30
