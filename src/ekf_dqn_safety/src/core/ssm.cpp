@@ -236,8 +236,9 @@ static SsmConfig withStep(const SsmConfig& config, const Twist2D& wanted,
                           const std::vector<Obstacle>& seen) {
   double robot = std::max({std::abs(wanted.v) + std::abs(wanted.omega) * config.robot_length,
                            config.turn_away_speed * config.robot_length, config.back_away_speed});
-  double obstacle = config.person_approach_speed;
+  double obstacle = 0.0;
   for (const auto& o : seen) obstacle = std::max(obstacle, std::hypot(o.vx, o.vy));
+  obstacle += config.person_approach_speed;  // what assumed() may add
   SsmConfig c = config;
   const double relative = robot + obstacle;
   if (relative * c.time_step > kMaxStepTravel) c.time_step = kMaxStepTravel / relative;

@@ -207,6 +207,10 @@ void SafetyRos::noticeClockReset() {
     last_out_ = Twist2D{};
     last_decision_ = -1.0;
     memory_ = SsmMemory{};
+    // The sensors' ages are of the old time too: brake until the new time's first frame
+    // and scan, as at start-up.
+    health_.reset();
+    people_stamp_ = sonar_stamp_ = -1.0;
   }
   last_now_ = now;
 }
