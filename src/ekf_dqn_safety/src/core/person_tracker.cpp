@@ -60,7 +60,7 @@ void PersonTracker::predict(double stamp) {
   // again): nothing tracked belongs to the new time.
   if (started_ && stamp_ - stamp > cfg_.timeout) reset();
   // A detection a little older than the tracks (outside lockstep, frames and scans come
-  // at their own times) corrects them where they are: the tracks' time never runs back.
+  // at their own times) is carried on to their time (carried()): it never runs back.
   const double dt = started_ ? stamp - stamp_ : 0.0;
   if (!started_ || dt > 0.0) stamp_ = stamp;
   started_ = true;
