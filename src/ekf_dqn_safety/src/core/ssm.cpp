@@ -286,12 +286,18 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen,
   // The obstacle that rules out a candidate, or -1 when the candidate is allowed: over the
   // protective time, and, with a look-ahead, over the command kept that long.
   std::vector<double> s;
-  auto blocker = [&](const Twist2D& cmd, double slack_override = -1.0) {
+  // `window`: a longer protective time than the command's (a motion of the node's own that
+  // takes longer to brake), against standing still over the same instants.
+  std::vector<double> standing_window;
+  auto blocker = [&](const Twist2D& cmd, double slack_override = -1.0, double window = 0.0) {
     const double slack = slack_override >= 0.0 ? slack_override : cmd.v == 0.0 ? c.slack : 1e-9;
+    const double h = std::max(horizon, window);
     for (size_t i = 0; i < around.size(); ++i) {
       const double need = required(around[i], c);
-      separations(cmd, around[i], horizon, c, s);
-      if (closerThanStanding(s, standing[i], need, slack)) return static_cast<int>(i);
+      separations(cmd, around[i], h, c, s);
+      if (h > horizon) separations({}, around[i], h, c, standing_window);
+      if (closerThanStanding(s, h > horizon ? standing_window : standing[i], need, slack))
+        return static_cast<int>(i);
       if (c.lookahead <= 0.0) continue;
       separations(cmd, around[i], c.lookahead, c.lookahead, c, s);
       if (closerThanStanding(s, standing_long[i], need, slack)) return static_cast<int>(i);
@@ -333,23 +339,12 @@ SsmDecision decide(const Twist2D& wanted, const std::vector<Obstacle>& seen,
     // Judged over its own protective time: reversing may take longer to brake than the
     // learner's command would, and whoever is behind must stay clear until it has.
     const double back_horizon = std::max(horizon, c.reaction_time + stopTime(back, c));
-    bool back_allowed = true;
-    std::vector<double> still_there;
-    for (size_t i = 0; i < around.size(); ++i) {
-      const Obstacle& o = around[i];
-      separations(back, o, back_horizon, c, s);
-      separations({}, o, back_horizon, c, still_there);
-      if (closerThanStanding(s, still_there, required(o, c), 1e-9)) back_allowed = false;
-      if (c.lookahead <= 0.0) continue;
-      separations(back, o, c.lookahead, c.lookahead, c, s);
-      if (closerThanStanding(s, standing_long[i], required(o, c), 1e-9)) back_allowed = false;
-    }
     // Worth it when it leaves more room at the instant they would come closest.
     const auto away = separations(back, around[limiting], back_horizon, c);
     const auto still = separations({}, around[limiting], back_horizon, c);
     const auto k =
         static_cast<size_t>(std::min_element(still.begin(), still.end()) - still.begin());
-    if (back_allowed && away[k] > still[k] + c.slack) {
+    if (blocker(back, -1.0, back_horizon) < 0 && away[k] > still[k] + c.slack) {
       d.command = back;
       d.reason = "backing away from " + from;
       return d;

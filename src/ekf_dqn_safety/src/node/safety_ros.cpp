@@ -262,8 +262,10 @@ void SafetyRos::locate(const ImagePtr& rgb, const ImagePtr& depth) {
   people_stamp_ = stamp;
   // Outside lockstep a frame is stamped by the camera, not by any command: it goes into
   // the tracks now, at its own time, and the decisions read them predicted to theirs.
-  if (!opt_.lockstep) noticeClockReset();
-  if (!opt_.lockstep && !people_.empty()) tracker_.update(stamp, poseAt(stamp), people_, {}, {});
+  if (!opt_.lockstep) {
+    noticeClockReset();
+    if (!people_.empty()) tracker_.update(stamp, poseAt(stamp), people_, {}, {});
+  }
   if (opt_.lockstep) {
     gate_.onFrameDone(rgb->header.stamp.toNSec());
     releaseReady();
